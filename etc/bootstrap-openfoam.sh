@@ -9,7 +9,7 @@ export GF_ROOT
 stamp="$GF_CACHE/openfoam-headers.stamp"
 libs="OpenFOAM OSspecific/POSIX finiteVolume meshTools fileFormats surfMesh Pstream/mpi dynamicMesh"
 want="v1912.200626 $libs"
-if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && [ -x "$WM_DIR/platforms/linux64Gcc/wmkdepend" ]; then
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ] && [ -x "$WM_PROJECT_DIR/platforms/tools/linux64Gcc/wmkdepend" ]; then
     exit 0
 fi
 
@@ -49,7 +49,7 @@ fi
 echo "bootstrap-openfoam: building wmake"
 (cd "$WM_DIR/src" && make -s >/dev/null)
 for l in $libs; do
-    (cd "$FOAM_SRC/$l" && wmakeLnInclude -u . >/dev/null)
+    (cd "$FOAM_SRC/$l" && wmakeLnInclude -u . >/dev/null 2>&1)
 done
 echo "$want" >"$stamp"
 echo "bootstrap-openfoam: headers ready in $GF_FOAM_SRC"

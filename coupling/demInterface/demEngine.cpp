@@ -1,0 +1,127 @@
+#include "demEngine.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "fix_couple_granular.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "plugin_registry.h"
+#include "update.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace gfCoupling {
+
+demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
+    : lmp_(nullptr), fix_(nullptr), ranOnce_(false), ownsMpi_(false) {
+  // A serial OpenFOAM run never initialises MPI; LIGGGHTS always needs it.
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) {
+    MPI_Init(nullptr, nullptr);
+    ownsMpi_ = true;
+  }
+  std::vector<std::string> store;
+  store.push_back("liggghts");
+  store.insert(store.end(), args.begin(), args.end());
+  std::vector<char *> argv;
+  for (auto &s : store)
+    argv.push_back(&s[0]);
+  argv.push_back(nullptr);
+  lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(store.size()), argv.data(),
+                               comm);
+  gfPlugins::registerAll(lmp_);
+  gfPlugins::registerFix<LAMMPS_NS::FixCoupleGranular>(lmp_,
+                                                       "couple/granular");
+}
+
+demEngine::~demEngine() {
+  delete lmp_;
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  if (ownsMpi_ && !finalised)
+    MPI_Finalize();
+}
+
+void demEngine::file(const std::string &inputFile) {
+  lmp_->input->file(inputFile.c_str());
+}
+
+void demEngine::command(const std::string &line) {
+  lmp_->input->one(line.c_str());
+}
+
+void demEngine::enableCoupling() {
+  if (lmp_->modify->find_fix("cfdForce") < 0)
+    command("fix cfdForce all property/atom cfdForce vector yes no no 0 0 0");
+  if (lmp_->modify->find_fix("cfdCouple") < 0)
+    command("fix cfdCouple all couple/granular property cfdForce");
+  int ifix = lmp_->modify->find_fix("cfdCouple");
+  fix_ = dynamic_cast<LAMMPS_NS::FixCoupleGranular *>(lmp_->modify->fix[ifix]);
+  fix_->init();
+}
+
+void demEngine::run(long n) {
+  char line[128];
+  if (!ranOnce_) {
+    std::snprintf(line, sizeof(line), "run %ld", n);
+    ranOnce_ = true;
+  } else {
+    std::snprintf(line, sizeof(line), "run %ld pre no post no", n);
+  }
+  command(line);
+}
+
+double demEngine::timeStep() const { return lmp_->update->dt; }
+
+double demEngine::time() const {
+  return lmp_->update->atime +
+         (lmp_->update->ntimestep - lmp_->update->atimestep) *
+             lmp_->update->dt;
+}
+
+long demEngine::step() const { return lmp_->update->ntimestep; }
+
+void demEngine::boxBounds(double lo[3], double hi[3]) const {
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = lmp_->domain->boxlo[k];
+    hi[k] = lmp_->domain->boxhi[k];
+  }
+}
+
+bool demEngine::periodic(int dim) const {
+  return lmp_->domain->periodicity[dim] != 0;
+}
+
+int demEngine::nLocal() const { return lmp_->atom->nlocal; }
+long demEngine::nGlobal() const {
+  return static_cast<long>(lmp_->atom->natoms);
+}
+double **demEngine::x() const { return lmp_->atom->x; }
+double **demEngine::v() const { return lmp_->atom->v; }
+double **demEngine::omega() const { return lmp_->atom->omega; }
+double *demEngine::radius() const { return lmp_->atom->radius; }
+double *demEngine::rmass() const { return lmp_->atom->rmass; }
+int *demEngine::tag() const { return lmp_->atom->tag; }
+
+double **demEngine::cfdForce() { return fix_->force(); }
+
+double demEngine::totalMass() const {
+  double m = 0.0, mall = 0.0;
+  for (int i = 0; i < nLocal(); ++i)
+    m += rmass()[i];
+  MPI_Allreduce(&m, &mall, 1, MPI_DOUBLE, MPI_SUM, lmp_->world);
+  return mall;
+}
+
+void demEngine::momentum(double p[3]) const {
+  double loc[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nLocal(); ++i)
+    for (int k = 0; k < 3; ++k)
+      loc[k] += rmass()[i] * v()[i][k];
+  MPI_Allreduce(loc, p, 3, MPI_DOUBLE, MPI_SUM, lmp_->world);
+}
+
+} // namespace gfCoupling

@@ -1,0 +1,65 @@
+// Thin owner of one LIGGGHTS instance, kept free of OpenFOAM headers (the
+// two code bases define clashing macros and names). The coupling reads the
+// particle arrays in place and writes fluid forces into fix couple/granular.
+#ifndef GF_DEM_ENGINE_H
+#define GF_DEM_ENGINE_H
+
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+class FixCoupleGranular;
+} // namespace LAMMPS_NS
+
+namespace gfCoupling {
+
+class demEngine {
+public:
+  // args: extra liggghts command-line flags (e.g. -var name value).
+  demEngine(MPI_Comm comm, const std::vector<std::string> &args);
+  ~demEngine();
+
+  void file(const std::string &inputFile);
+  void command(const std::string &line);
+
+  // Creates the property/atom and fix couple/granular that carry CFD forces.
+  void enableCoupling();
+
+  // Advances n DEM steps with the forces held fixed.
+  void run(long n);
+
+  double timeStep() const;
+  double time() const; // elapsed simulated time of the DEM
+  long step() const;
+  void boxBounds(double lo[3], double hi[3]) const;
+  bool periodic(int dim) const;
+
+  int nLocal() const;
+  long nGlobal() const;
+  double **x() const;
+  double **v() const;
+  double **omega() const;
+  double *radius() const;
+  double *rmass() const;
+  int *tag() const;
+
+  // nLocal x 3 array that fix couple/granular adds to the DEM force.
+  double **cfdForce();
+
+  double totalMass() const; // over all ranks
+  void momentum(double p[3]) const; // sum m v over all ranks
+
+  LAMMPS_NS::LAMMPS *lammps() { return lmp_; }
+
+private:
+  LAMMPS_NS::LAMMPS *lmp_;
+  LAMMPS_NS::FixCoupleGranular *fix_;
+  bool ranOnce_;
+  bool ownsMpi_;
+};
+
+} // namespace gfCoupling
+
+#endif

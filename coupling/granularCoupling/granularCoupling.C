@@ -1,0 +1,517 @@
+#include "granularCoupling.H"
+#include "demEngine.h"
+#include "uniformDimensionedFields.H"
+#include "mathematicalConstants.H"
+#include "OSspecific.H"
+#include "fvm.H"
+
+namespace
+{
+
+const char* stageNames[] =
+    {"DEM", "locate", "void fraction", "forces", "fluid solve", "exchange"};
+
+Foam::scalar readPositive
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key
+)
+{
+    const Foam::scalar v = dict.get<Foam::scalar>(key);
+    if (!(v > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword " << key << " must be positive, got " << v
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return v;
+}
+
+} // namespace
+
+
+void Foam::granular::granularCoupling::startTimer()
+{
+    tick_ = std::chrono::steady_clock::now();
+}
+
+void Foam::granular::granularCoupling::stopTimer(stage s)
+{
+    const auto now = std::chrono::steady_clock::now();
+    timers_[s] += std::chrono::duration<double>(now - tick_).count();
+    tick_ = now;
+}
+
+
+Foam::granular::granularCoupling::granularCoupling
+(
+    const fvMesh& mesh,
+    volScalarField& eps
+)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    pairing_(pairing::B),
+    implicit_(true),
+    gradPForce_(false),
+    buoyancy_(true),
+    rho_(0),
+    nu_(0),
+    g_(Zero),
+    demStepsPerFluidStep_(1),
+    dtDem_(0),
+    drag_(dragModel::New(dict_)),
+    voidFraction_(voidFractionModel::New(mesh, dict_)),
+    exchange_(mesh),
+    eps_(eps),
+    Ksl_
+    (
+        IOobject("Ksl", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    fExpl_
+    (
+        IOobject("fParticles", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedVector(dimVelocity/dimTime, Zero)
+    ),
+    maxForceMismatch_(0),
+    nClipped_(0),
+    nCoupling_(0),
+    pendingImpulseCheck_(0),
+    timers_(NSTAGE, Zero)
+{
+    wallStart_ = std::chrono::steady_clock::now();
+
+    // Pairing and its fluid/particle force set
+    const word mt(dict_.lookupOrDefault<word>("modelType", "B"));
+    if (mt == "A") pairing_ = pairing::A;
+    else if (mt == "B") pairing_ = pairing::B;
+    else if (mt == "studyLiteral") pairing_ = pairing::studyLiteral;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Unknown modelType " << mt << nl << nl
+            << "Valid modelType entries are :" << nl
+            << "3(A B studyLiteral)" << exit(FatalIOError);
+    }
+    gradPForce_ = dict_.lookupOrDefault<Switch>
+    (
+        "pressureGradientForce", pairing_ == pairing::A
+    );
+    buoyancy_ = dict_.lookupOrDefault<Switch>
+    (
+        "buoyancy", pairing_ != pairing::studyLiteral
+    );
+    if (pairing_ == pairing::A && !gradPForce_)
+    {
+        WarningInFunction
+            << "modelType A without pressureGradientForce: the eps^(2-chi) "
+            << "drag alone under-supports a suspension by the factor eps "
+            << "(an inconsistent pairing, kept only for demonstration)."
+            << endl;
+    }
+    if (pairing_ != pairing::A && gradPForce_)
+    {
+        WarningInFunction
+            << "pressureGradientForce with modelType " << mt << " counts "
+            << "the pressure-gradient force twice (inconsistent pairing)."
+            << endl;
+    }
+
+    const word mc(dict_.lookupOrDefault<word>("momentumCoupling", "implicit"));
+    if (mc == "implicit") implicit_ = true;
+    else if (mc == "explicit") implicit_ = false;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Unknown momentumCoupling " << mc << nl << nl
+            << "Valid momentumCoupling entries are :" << nl
+            << "2(implicit explicit)" << exit(FatalIOError);
+    }
+
+    // Fluid properties
+    IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    rho_ = readPositive(transport, "rho");
+    nu_ = readPositive(transport, "nu");
+    uniformDimensionedVectorField gField
+    (
+        IOobject
+        (
+            "g",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    g_ = gField.value();
+
+    // DEM inside this process, on this communicator
+    fileName demInput(dict_.get<fileName>("demInput"));
+    demInput.expand();
+    if (!isFile(demInput))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword demInput: file " << demInput << " not found"
+            << exit(FatalIOError);
+    }
+    std::vector<std::string> args;
+    if (dict_.found("demArgs"))
+    {
+        for (const string& s : dict_.get<List<string>>("demArgs"))
+        {
+            args.push_back(s);
+        }
+    }
+    const fileName restartDir("DEM/restart");
+    const fileName restartFile =
+        restartDir/("liggghts.restart." + mesh.time().timeName());
+    const bool restarting =
+        mesh.time().value() > mesh.time().startTime().value() - 1
+     && mesh.time().timeIndex() == 0
+     && mesh.time().value() > 0;
+    if (restarting && !isFile(restartFile))
+    {
+        FatalErrorInFunction
+            << "Restarting the fluid at time " << mesh.time().timeName()
+            << " but the DEM restart " << restartFile << " is missing."
+            << nl << "    Restart from a time that has one (written at "
+            << "every fluid write), or start from 0."
+            << exit(FatalError);
+    }
+    args.push_back("-var"); args.push_back("restart");
+    args.push_back(restarting ? "1" : "0");
+    args.push_back("-var"); args.push_back("restartFile");
+    args.push_back(restarting ? std::string(restartFile) : std::string("none"));
+    args.push_back("-log");
+    args.push_back(dict_.lookupOrDefault<fileName>("demLog", "log.liggghts"));
+    if (!dict_.lookupOrDefault<Switch>("demScreen", false))
+    {
+        args.push_back("-screen");
+        args.push_back
+        (
+            Pstream::master()
+          ? dict_.lookupOrDefault<fileName>("demScreenFile", "log.liggghts.screen")
+          : fileName("/dev/null")
+        );
+    }
+
+    dem_.reset(new gfCoupling::demEngine(MPI_COMM_WORLD, args));
+    startTimer();
+    dem_->file(demInput);
+    dem_->enableCoupling();
+    stopTimer(DEM);
+
+    // Time steps: the fluid step must be a whole number of DEM steps
+    dtDem_ = dem_->timeStep();
+    const scalar dtF = mesh.time().deltaTValue();
+    const scalar ratio = dtF/dtDem_;
+    demStepsPerFluidStep_ = label(ratio + 0.5);
+    if (demStepsPerFluidStep_ < 1 || mag(ratio - demStepsPerFluidStep_) > 1e-6)
+    {
+        FatalErrorInFunction
+            << "The fluid time step (system/controlDict deltaT = " << dtF
+            << ") is not a whole number of DEM time steps (timestep "
+            << dtDem_ << " in " << demInput << "): ratio " << ratio << nl
+            << "    Choose deltaT = N * " << dtDem_ << " with N >= 1."
+            << exit(FatalError);
+    }
+    if (mesh.time().controlDict().lookupOrDefault<Switch>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "Keyword adjustTimeStep: must be no for a coupled run (the "
+            << "DEM step count per fluid step is fixed)" << exit(FatalIOError);
+    }
+    Info<< "Coupling: modelType " << mt
+        << ", momentumCoupling " << mc
+        << ", pressureGradientForce " << Switch(gradPForce_)
+        << ", buoyancy " << Switch(buoyancy_) << nl
+        << "Coupling: DEM dt " << dtDem_ << " s, fluid dt " << dtF
+        << " s, " << demStepsPerFluidStep_ << " DEM steps per fluid step, "
+        << dem_->nGlobal() << " particles" << endl;
+
+    checkDomain();
+
+    if (Pstream::master())
+    {
+        mkDir("postProcessing/coupling");
+        budgetFile_.reset
+        (
+            new OFstream
+            (
+                "postProcessing/coupling/momentum_" + mesh.time().timeName()
+              + ".dat"
+            )
+        );
+        budgetFile_().precision(16);
+        budgetFile_()
+            << "# time Ffluid(3) Fparticles(3) Pfluid(3) Pparticles(3)"
+            << " nParticles nClippedCells" << nl;
+    }
+}
+
+
+Foam::granular::granularCoupling::~granularCoupling()
+{}
+
+
+void Foam::granular::granularCoupling::checkDomain() const
+{
+    double lo[3], hi[3];
+    dem_->boxBounds(lo, hi);
+    const boundBox& bb = exchange_.meshBounds();
+    const scalar tol = 1e-6*mag(bb.span());
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (lo[d] < bb.min()[d] - tol || hi[d] > bb.max()[d] + tol)
+        {
+            FatalErrorInFunction
+                << "The DEM box " << point(lo[0], lo[1], lo[2]) << " - "
+                << point(hi[0], hi[1], hi[2]) << " is not covered by the "
+                << "fluid mesh (constant/polyMesh) " << bb << " in direction "
+                << label(d) << nl
+                << "    Make the DEM region (create_box) lie inside the mesh."
+                << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::granular::granularCoupling::gatherLocal()
+{
+    const label n = dem_->nLocal();
+    local_.setSize(n);
+    double** x = dem_->x();
+    double** v = dem_->v();
+    double** w = dem_->omega();
+    double* r = dem_->radius();
+    int* tag = dem_->tag();
+    for (label i = 0; i < n; ++i)
+    {
+        local_.x[i] = point(x[i][0], x[i][1], x[i][2]);
+        local_.v[i] = vector(v[i][0], v[i][1], v[i][2]);
+        local_.omega[i] = w ? vector(w[i][0], w[i][1], w[i][2]) : vector::zero;
+        local_.r[i] = r[i];
+        local_.tag[i] = tag[i];
+        local_.origProc[i] = Pstream::myProcNo();
+        local_.origIndex[i] = i;
+        local_.cell[i] = -1;
+        local_.owned[i] = true;
+    }
+}
+
+
+void Foam::granular::granularCoupling::update(const volVectorField& U)
+{
+    startTimer();
+    gatherLocal();
+    scalar rMax = local_.size() ? max(local_.r) : 0;
+    reduce(rMax, maxOp<scalar>());
+    exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
+    stopTimer(LOCATE);
+
+    nClipped_ = voidFraction_->update(here_, exchange_, eps_, epsP_);
+    stopTimer(VOIDFRACTION);
+
+    // Drag coefficients with the fluid velocity at t^n
+    const scalar mu = rho_*nu_;
+    const vectorField& Uc = U.primitiveField();
+    const scalarField& V = mesh_.V().field();
+    beta_.setSize(here_.size());
+    fDragOld_.setSize(here_.size(), Zero);
+    scalarField& K = Ksl_.primitiveFieldRef();
+    vectorField& S = fExpl_.primitiveFieldRef();
+    K = 0;
+    S = Zero;
+    forAll(here_.x, k)
+    {
+        if (!here_.owned[k])
+        {
+            beta_[k] = 0;
+            continue;
+        }
+        const label c = here_.cell[k];
+        const vector slip = Uc[c] - here_.v[k];
+        scalar b = drag_->beta(here_.r[k], epsP_[k], mag(slip), rho_, mu);
+        if (pairing_ != pairing::A)
+        {
+            b /= epsP_[k];
+        }
+        beta_[k] = b;
+        if (implicit_)
+        {
+            K[c] += b/(rho_*V[c]);
+            S[c] += b*here_.v[k]/(rho_*V[c]);
+        }
+        else
+        {
+            S[c] -= b*slip/(rho_*V[c]);
+            fDragOld_[k] = b*slip;
+        }
+    }
+    Ksl_.correctBoundaryConditions();
+    fExpl_.correctBoundaryConditions();
+    stopTimer(FORCES);
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::granular::granularCoupling::momentumSource(volVectorField& U) const
+{
+    return -fvm::Sp(Ksl_, U) + fExpl_;
+}
+
+
+Foam::vector Foam::granular::granularCoupling::particleMomentum() const
+{
+    double p[3];
+    dem_->momentum(p);
+    return vector(p[0], p[1], p[2]);
+}
+
+
+void Foam::granular::granularCoupling::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p
+)
+{
+    startTimer();
+    const vectorField& Uc = U.primitiveField();
+    const scalarField& V = mesh_.V().field();
+    tmp<volVectorField> tgradp;
+    if (gradPForce_)
+    {
+        tgradp = fvc::grad(p);
+    }
+
+    // Particle forces from the final fluid velocity; the fluid received
+    // exactly minus the drag part through Ksl/fExpl evaluated at that U.
+    fHere_.setSize(here_.size());
+    vector Fp(Zero), Fdrag(Zero);
+    forAll(here_.x, k)
+    {
+        if (!here_.owned[k])
+        {
+            fHere_[k] = Zero;
+            continue;
+        }
+        const label c = here_.cell[k];
+        const scalar Vp =
+            4.0/3.0*constant::mathematical::pi*pow3(here_.r[k]);
+        // Explicit coupling holds the force that entered the fluid source
+        const vector f =
+            implicit_ ? beta_[k]*(Uc[c] - here_.v[k]) : fDragOld_[k];
+        fHere_[k] = f;
+        Fdrag += f;
+        if (gradPForce_)
+        {
+            fHere_[k] -= Vp*rho_*tgradp()[c];
+        }
+        if (buoyancy_)
+        {
+            fHere_[k] -= rho_*Vp*g_;
+        }
+        Fp += fHere_[k];
+    }
+    stopTimer(FORCES);
+
+    exchange_.returnForces(here_, fHere_, fLocal_);
+    double** fc = dem_->cfdForce();
+    forAll(fLocal_, i)
+    {
+        fc[i][0] = fLocal_[i].x();
+        fc[i][1] = fLocal_[i].y();
+        fc[i][2] = fLocal_[i].z();
+    }
+    stopTimer(EXCHANGE);
+
+    // Budget: fluid reaction of the drag part, summed over cells
+    vector Ffluid(Zero);
+    forAll(Uc, c)
+    {
+        Ffluid += rho_*V[c]*(-Ksl_[c]*Uc[c] + fExpl_[c]);
+    }
+    reduce(Ffluid, sumOp<vector>());
+    reduce(Fdrag, sumOp<vector>());
+    const scalar scale = max(mag(Fdrag), VSMALL);
+    maxForceMismatch_ = max(maxForceMismatch_, mag(Ffluid + Fdrag)/scale);
+
+    // DEM to the new fluid time with the forces held
+    dem_->run(demStepsPerFluidStep_);
+    stopTimer(DEM);
+    ++nCoupling_;
+
+    if (budgetFile_.valid() || Pstream::parRun())
+    {
+        vector Pf(Zero);
+        const scalarField& e = eps_.primitiveField();
+        forAll(Uc, c) Pf += rho_*e[c]*V[c]*Uc[c];
+        reduce(Pf, sumOp<vector>());
+        const vector Pp = particleMomentum();
+        reduce(Fp, sumOp<vector>());
+        if (budgetFile_.valid())
+        {
+            budgetFile_()
+                << mesh_.time().value() << ' '
+                << Ffluid.x() << ' ' << Ffluid.y() << ' ' << Ffluid.z() << ' '
+                << Fp.x() << ' ' << Fp.y() << ' ' << Fp.z() << ' '
+                << Pf.x() << ' ' << Pf.y() << ' ' << Pf.z() << ' '
+                << Pp.x() << ' ' << Pp.y() << ' ' << Pp.z() << ' '
+                << dem_->nGlobal() << ' ' << nClipped_ << nl;
+        }
+    }
+}
+
+
+void Foam::granular::granularCoupling::write() const
+{
+    if (Pstream::master()) mkDir("DEM/restart");
+    const fileName f =
+        fileName("DEM/restart")/("liggghts.restart." + mesh_.time().timeName());
+    dem_->command("write_restart " + f);
+}
+
+
+void Foam::granular::granularCoupling::report() const
+{
+    const scalar wall = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - wallStart_
+    ).count();
+    scalarList t(timers_);
+    forAll(t, s) reduce(t[s], maxOp<scalar>());
+    Info<< nl << "Coupling timing (max over ranks) after " << nCoupling_
+        << " coupling steps, wall " << wall << " s:" << nl;
+    scalar total = 0;
+    forAll(t, s) total += t[s];
+    forAll(t, s)
+    {
+        Info<< "    " << stageNames[s] << ": " << t[s] << " s ("
+            << 100*t[s]/max(total, VSMALL) << " %)" << nl;
+    }
+    Info<< "Coupling: max relative mismatch fluid/particle drag force "
+        << maxForceMismatch_ << endl;
+}

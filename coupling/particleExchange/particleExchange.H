@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::granular::particleExchange
+
+Description
+    Rank-local DEM <-> CFD exchange. Each rank sends its own DEM particles
+    only to the fluid ranks whose mesh bounding box holds them (plus a halo
+    for models that spread a particle's volume), locates them there, and
+    receives the fluid force back from the one rank that owns the centre.
+    Per coupling step a rank handles O(N/P + halo) particles and O(P)
+    message counts; no array of the global particle count exists anywhere.
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularParticleExchange_H
+#define granularParticleExchange_H
+
+#include "fvMesh.H"
+#include "boundBox.H"
+#include "granularParcels.H"
+
+namespace Foam
+{
+namespace granular
+{
+
+class particleExchange
+{
+    const fvMesh& mesh_;
+
+    //- Bounding boxes of every fluid rank's cells (P entries)
+    List<boundBox> procBb_;
+
+    //- Global mesh bounds
+    boundBox meshBb_;
+
+    //- Per received parcel: which rank/index it came from, for the reply
+    labelListList sendIndex_;   // [proc] local DEM indices sent there
+    labelList recvCount_;       // parcels received from each proc
+
+    //- Owner (fluid rank) of each local DEM particle, -1 if none
+    labelList owner_;
+
+    label locate(const point& p, label hint) const;
+
+public:
+    explicit particleExchange(const fvMesh& mesh);
+
+    const boundBox& meshBounds() const { return meshBb_; }
+    const List<boundBox>& procBounds() const { return procBb_; }
+
+    //- Distribute local DEM particles. halo: distance (>= max radius for
+    //  spreading models, 0 otherwise) by which rank boxes are widened.
+    //  Fatal error naming the particle when a centre lies in no cell.
+    void distribute
+    (
+        const granularParcels& local,
+        scalar halo,
+        granularParcels& here
+    );
+
+    //- Return per-parcel forces of owned parcels to their DEM rank; the
+    //  result is indexed like the local DEM particles of distribute().
+    void returnForces
+    (
+        const granularParcels& here,
+        const vectorField& fHere,
+        vectorField& fLocal
+    ) const;
+
+    //- True when p lies inside another rank's (halo-widened) box
+    bool inOtherRank(const point& p, scalar halo) const;
+};
+
+} // End namespace granular
+} // End namespace Foam
+
+#endif

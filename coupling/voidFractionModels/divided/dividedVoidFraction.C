@@ -1,0 +1,96 @@
+#include "dividedVoidFraction.H"
+#include "particleExchange.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace granular
+{
+namespace voidFractionModels
+{
+defineTypeNameAndDebug(divided, 0);
+addToRunTimeSelectionTable(voidFractionModel, divided, dictionary);
+}
+}
+}
+
+Foam::granular::voidFractionModels::divided::divided
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs
+)
+:
+    voidFractionModel(mesh, coeffs)
+{
+    const label n = coeffs.lookupOrDefault<label>("nPerAxis", 4);
+    if (n < 2 || n > 16)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "nPerAxis " << n << " must lie in [2, 16]"
+            << exit(FatalIOError);
+    }
+    DynamicList<vector> pts;
+    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
+    for (label k = 0; k < n; ++k)
+    {
+        const vector p
+        (
+            -1 + (2*i + 1.0)/n, -1 + (2*j + 1.0)/n, -1 + (2*k + 1.0)/n
+        );
+        if (magSqr(p) <= 1) pts.append(p);
+    }
+    offsets_.transfer(pts);
+}
+
+void Foam::granular::voidFractionModels::divided::addSolidVolume
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    scalarField& Vs
+) const
+{
+    const scalar share = 1.0/offsets_.size();
+    forAll(parcels.x, k)
+    {
+        const scalar r = parcels.r[k];
+        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
+        const label home = parcels.cell[k];
+        label hint = home;
+        for (const vector& o : offsets_)
+        {
+            const point p = parcels.x[k] + r*o;
+            label c = -1;
+            if (hint >= 0 && mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
+            {
+                c = hint;
+            }
+            else
+            {
+                if (hint >= 0)
+                {
+                    for (const label nb : mesh_.cellCells()[hint])
+                    {
+                        if (mesh_.pointInCell(p, nb, polyMesh::FACE_PLANES))
+                        {
+                            c = nb;
+                            break;
+                        }
+                    }
+                }
+                if (c < 0) c = mesh_.findCell(p, polyMesh::FACE_PLANES);
+            }
+            if (c >= 0)
+            {
+                Vs[c] += share*Vp;
+                hint = c;
+            }
+            else if (parcels.owned[k] && !exchange.inOtherRank(p, 0))
+            {
+                // outside the mesh (a wall overlap): keep the volume
+                Vs[home] += share*Vp;
+            }
+        }
+    }
+}

@@ -1,0 +1,92 @@
+#include "voidFractionModel.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace granular
+{
+defineTypeNameAndDebug(voidFractionModel, 0);
+defineRunTimeSelectionTable(voidFractionModel, dictionary);
+}
+}
+
+Foam::granular::voidFractionModel::voidFractionModel
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs
+)
+:
+    mesh_(mesh),
+    coeffs_(coeffs),
+    minVoidFraction_(coeffs.lookupOrDefault<scalar>("minVoidFraction", 0.1))
+{
+    if (minVoidFraction_ <= 0 || minVoidFraction_ >= 1)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "minVoidFraction " << minVoidFraction_
+            << " must lie in (0, 1)" << exit(FatalIOError);
+    }
+}
+
+Foam::autoPtr<Foam::granular::voidFractionModel>
+Foam::granular::voidFractionModel::New
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+{
+    const word modelType(dict.get<word>("voidFractionModel"));
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown voidFractionModel " << modelType << nl << nl
+            << "Valid voidFractionModel entries are :" << nl
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+    Info<< "Selecting voidFractionModel " << modelType << endl;
+    return cstrIter()(mesh, dict.optionalSubDict(modelType + "Coeffs"));
+}
+
+void Foam::granular::voidFractionModel::porosity
+(
+    const scalarField& Vs,
+    volScalarField& eps
+) const
+{
+    eps.primitiveFieldRef() = 1 - Vs/mesh_.V().field();
+}
+
+Foam::label Foam::granular::voidFractionModel::update
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    volScalarField& eps,
+    scalarField& epsP
+) const
+{
+    scalarField Vs(mesh_.nCells(), 0);
+    addSolidVolume(parcels, exchange, Vs);
+    porosity(Vs, eps);
+
+    label nClip = 0;
+    scalarField& e = eps.primitiveFieldRef();
+    forAll(e, celli)
+    {
+        if (e[celli] < minVoidFraction_)
+        {
+            e[celli] = minVoidFraction_;
+            ++nClip;
+        }
+        e[celli] = min(e[celli], scalar(1));
+    }
+    eps.correctBoundaryConditions();
+
+    epsP.setSize(parcels.size());
+    forAll(epsP, k)
+    {
+        epsP[k] = parcels.cell[k] >= 0 ? e[parcels.cell[k]] : 1;
+    }
+    return returnReduce(nClip, sumOp<label>());
+}

@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::granular::voidFractionModel
+
+Description
+    Local porosity from the particles (SPEC section 4). A model adds each
+    particle's volume to the solid-volume field of the cells it assigns it
+    to; eps = 1 - Vs/V is then bounded to [minVoidFraction, 1] because a
+    packed-bed edge in small cells otherwise gives eps <= 0. The porosity a
+    particle sees is that of the cell holding its centre.
+
+    Entries in constant/couplingProperties:
+        voidFractionModel  centre | neighbourhood | divided;
+        <model>Coeffs { minVoidFraction 0.1; }
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularVoidFractionModel_H
+#define granularVoidFractionModel_H
+
+#include "volFields.H"
+#include "runTimeSelectionTables.H"
+#include "granularParcels.H"
+
+namespace Foam
+{
+namespace granular
+{
+
+class particleExchange;
+
+class voidFractionModel
+{
+protected:
+    const fvMesh& mesh_;
+    const dictionary& coeffs_;
+    scalar minVoidFraction_;
+
+public:
+    TypeName("voidFractionModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        voidFractionModel,
+        dictionary,
+        (const fvMesh& mesh, const dictionary& coeffs),
+        (mesh, coeffs)
+    );
+
+    voidFractionModel(const fvMesh& mesh, const dictionary& coeffs);
+
+    static autoPtr<voidFractionModel> New
+    (
+        const fvMesh& mesh,
+        const dictionary& dict
+    );
+
+    virtual ~voidFractionModel() = default;
+
+    //- Distance by which a particle may reach into another rank's cells
+    virtual scalar halo(scalar rMax) const { return 0; }
+
+    //- Add particle volumes to Vs (cell solid volume, m3)
+    virtual void addSolidVolume
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        scalarField& Vs
+    ) const = 0;
+
+    //- Turn cell solid volumes into a porosity field (may smooth)
+    virtual void porosity(const scalarField& Vs, volScalarField& eps) const;
+
+    //- Full update: eps field and the porosity each owned parcel sees.
+    //  Returns the number of cells clipped at minVoidFraction.
+    label update
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        volScalarField& eps,
+        scalarField& epsP
+    ) const;
+
+    scalar minVoidFraction() const { return minVoidFraction_; }
+};
+
+} // End namespace granular
+} // End namespace Foam
+
+#endif

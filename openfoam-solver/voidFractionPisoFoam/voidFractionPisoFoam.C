@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+Application
+    voidFractionPisoFoam
+
+Description
+    Transient incompressible laminar flow through moving particles, with the
+    porosity-weighted equations of SPEC eqs. (3)-(4) (PISO) and the
+    particles advanced by LIGGGHTS in the same processes (coupling library
+    libgranularCoupling, dictionary constant/couplingProperties).
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pisoControl.H"
+#include "granularCoupling.H"
+#include "clockTime.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Porosity-weighted incompressible PISO solver coupled to LIGGGHTS"
+    );
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pisoControl piso(mesh);
+
+    #include "createFields.H"
+
+    granular::granularCoupling coupling(mesh, voidfraction);
+
+    const dimensionedScalar nu("nu", dimViscosity, coupling.nu());
+    const dimensionedVector gStudy("g", dimAcceleration, coupling.g());
+
+    scalar sumLocalContErr = 0;
+    const scalar tStart = runTime.value();
+    const scalar tEnd = runTime.endTime().value();
+    clockTime wall;
+    scalar nextReport = 0;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        coupling.update(U);
+        voidfraction.correctBoundaryConditions();
+
+        coupling.startFluid();
+        surfaceScalarField nuEps("nuEps", fvc::interpolate(voidfraction)*nu);
+
+        #include "UEqn.H"
+
+        while (piso.correct())
+        {
+            #include "pEqn.H"
+        }
+        coupling.endFluid();
+
+        coupling.evolve(U, p);
+
+        if (runTime.writeTime())
+        {
+            coupling.write();
+        }
+        runTime.write();
+
+        // Progress: simulated time, percent and ETA
+        const scalar elapsed = wall.elapsedTime();
+        if (elapsed >= nextReport || runTime.value() >= tEnd - 0.5*runTime.deltaTValue())
+        {
+            const scalar frac =
+                (runTime.value() - tStart)/max(tEnd - tStart, VSMALL);
+            const scalar eta = frac > 0 ? elapsed*(1 - frac)/frac : 0;
+            Info<< "Progress: t = " << runTime.timeName() << " s ("
+                << label(100*frac) << " %), wall " << label(elapsed)
+                << " s, ETA " << label(eta) << " s, continuity "
+                << sumLocalContErr << endl;
+            nextReport = elapsed + 10;
+        }
+    }
+
+    coupling.report();
+    Info<< "End\n" << endl;
+    return 0;
+}
