@@ -3,3 +3,6 @@
 include(GoogleTest)
 add_subdirectory(plugins)
 add_subdirectory(engine)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/post/CMakeLists.txt)
+  add_subdirectory(post)
+endif()

@@ -30,8 +30,11 @@ demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
   for (auto &s : store)
     argv.push_back(&s[0]);
   argv.push_back(nullptr);
+  // LIGGGHTS gets its own communicator so that none of its messages can
+  // match a receive of OpenFOAM's on the same ranks.
+  MPI_Comm_dup(comm, &comm_);
   lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(store.size()), argv.data(),
-                               comm);
+                               comm_);
   gfPlugins::registerAll(lmp_);
   gfPlugins::registerFix<LAMMPS_NS::FixCoupleGranular>(lmp_,
                                                        "couple/granular");
@@ -39,6 +42,10 @@ demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
 
 demEngine::~demEngine() {
   delete lmp_;
+  int fin = 0;
+  MPI_Finalized(&fin);
+  if (!fin)
+    MPI_Comm_free(&comm_);
   int finalised = 0;
   MPI_Finalized(&finalised);
   if (ownsMpi_ && !finalised)

@@ -58,6 +58,7 @@ private:
   LAMMPS_NS::FixCoupleGranular *fix_;
   bool ranOnce_;
   bool ownsMpi_;
+  MPI_Comm comm_;
 };
 
 } // namespace gfCoupling

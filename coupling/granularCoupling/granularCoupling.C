@@ -207,7 +207,7 @@ Foam::granular::granularCoupling::granularCoupling
     args.push_back(restarting ? std::string(restartFile) : std::string("none"));
     args.push_back("-log");
     args.push_back(dict_.lookupOrDefault<fileName>("demLog", "log.liggghts"));
-    if (!dict_.lookupOrDefault<Switch>("demScreen", false))
+    if (!dict_.lookupOrDefault<Switch>("demScreen", true))
     {
         args.push_back("-screen");
         args.push_back
@@ -253,6 +253,19 @@ Foam::granular::granularCoupling::granularCoupling
         << dem_->nGlobal() << " particles" << endl;
 
     checkDomain();
+
+    // A fresh start takes the porosity of the initial particles as its
+    // old-time value too: starting from eps = 1 would put a spurious
+    // d(eps)/dt into the first continuity equation.
+    if (!restarting)
+    {
+        gatherLocal();
+        scalar rMax = local_.size() ? max(local_.r) : 0;
+        reduce(rMax, maxOp<scalar>());
+        exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
+        voidFraction_->update(here_, exchange_, eps_, epsP_);
+        eps_.oldTime() == eps_;
+    }
 
     if (Pstream::master())
     {
@@ -308,9 +321,23 @@ void Foam::granular::granularCoupling::gatherLocal()
     double** w = dem_->omega();
     double* r = dem_->radius();
     int* tag = dem_->tag();
+    // Between re-neighbourings LIGGGHTS lets atoms drift past a periodic
+    // box face; map them back so that they are located in the mesh.
+    double lo[3], hi[3];
+    dem_->boxBounds(lo, hi);
+    bool per[3];
+    for (int dd = 0; dd < 3; ++dd) per[dd] = dem_->periodic(dd);
     for (label i = 0; i < n; ++i)
     {
-        local_.x[i] = point(x[i][0], x[i][1], x[i][2]);
+        point xi(x[i][0], x[i][1], x[i][2]);
+        for (direction dd = 0; dd < 3; ++dd)
+        {
+            if (!per[dd]) continue;
+            const scalar L = hi[dd] - lo[dd];
+            if (xi[dd] >= hi[dd]) xi[dd] -= L;
+            else if (xi[dd] < lo[dd]) xi[dd] += L;
+        }
+        local_.x[i] = xi;
         local_.v[i] = vector(v[i][0], v[i][1], v[i][2]);
         local_.omega[i] = w ? vector(w[i][0], w[i][1], w[i][2]) : vector::zero;
         local_.r[i] = r[i];
@@ -341,6 +368,7 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     const scalarField& V = mesh_.V().field();
     beta_.setSize(here_.size());
     fDragOld_.setSize(here_.size(), Zero);
+
     scalarField& K = Ksl_.primitiveFieldRef();
     vectorField& S = fExpl_.primitiveFieldRef();
     K = 0;
@@ -411,6 +439,7 @@ void Foam::granular::granularCoupling::evolve
     // exactly minus the drag part through Ksl/fExpl evaluated at that U.
     fHere_.setSize(here_.size());
     vector Fp(Zero), Fdrag(Zero);
+
     forAll(here_.x, k)
     {
         if (!here_.owned[k])

@@ -101,6 +101,7 @@ private:
     void stopTimer(stage s);
 
     void gatherLocal();
+
     void checkDomain() const;
     void restartDEMIfNeeded();
 

@@ -1,5 +1,4 @@
 #include "particleExchange.H"
-#include "PstreamBuffers.H"
 #include "Pstream.H"
 
 Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
@@ -10,6 +9,13 @@ Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
     sendIndex_(Pstream::nProcs()),
     recvCount_(Pstream::nProcs(), 0)
 {
+    // The octree search's tet decomposition is built with a parallel sync
+    // the first time it is needed: build it on every rank now, not on the
+    // ranks that happen to search first.
+    (void)mesh.tetBasePtIs();
+    (void)mesh.cellTree();
+    (void)mesh.cellCells();
+
     procBb_[Pstream::myProcNo()] = boundBox(mesh.points(), false);
     Pstream::gatherList(procBb_);
     Pstream::scatterList(procBb_);
@@ -36,7 +42,8 @@ Foam::label Foam::granular::particleExchange::locate
             }
         }
     }
-    return mesh_.findCell(p, polyMesh::FACE_PLANES);
+    // octree search (FACE_PLANES would search every cell)
+    return mesh_.findCell(p);
 }
 
 
@@ -100,49 +107,49 @@ void Foam::granular::particleExchange::distribute
     }
     forAll(dest, proci) sendIndex_[proci].transfer(dest[proci]);
 
-    // Send
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    for (label proci = 0; proci < nProcs; ++proci)
+    // Send: 12 numbers a particle (tag and index exactly representable)
+    const label nPer = 12;
+    List<scalarList> sendBuf(nProcs), recvBuf;
+    forAll(sendIndex_, proci)
     {
-        if (proci == Pstream::myProcNo()) continue;
         const labelList& idx = sendIndex_[proci];
-        UOPstream os(proci, pBufs);
-        os << labelList(UIndirectList<label>(local.tag, idx))
-           << idx
-           << pointField(UIndirectList<point>(local.x, idx))
-           << vectorField(UIndirectList<vector>(local.v, idx))
-           << vectorField(UIndirectList<vector>(local.omega, idx))
-           << scalarField(UIndirectList<scalar>(local.r, idx));
+        scalarList& buf = sendBuf[proci];
+        buf.setSize(nPer*idx.size());
+        forAll(idx, j)
+        {
+            const label i = idx[j];
+            scalar* b = &buf[nPer*j];
+            b[0] = local.tag[i]; b[1] = i;
+            for (direction d = 0; d < 3; ++d)
+            {
+                b[2 + d] = local.x[i][d];
+                b[5 + d] = local.v[i][d];
+                b[8 + d] = local.omega[i][d];
+            }
+            b[11] = local.r[i];
+        }
     }
-    pBufs.finishedSends();
+    Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
-    // Receive (own rank first, without copying through a stream)
     DynamicList<label> tagD, procD, idxD;
     DynamicList<point> xD;
     DynamicList<vector> vD, wD;
     DynamicList<scalar> rD;
-    for (label proci = 0; proci < nProcs; ++proci)
+    forAll(recvBuf, proci)
     {
-        if (proci == Pstream::myProcNo())
+        const scalarList& buf = recvBuf[proci];
+        const label n = buf.size()/nPer;
+        recvCount_[proci] = n;
+        for (label j = 0; j < n; ++j)
         {
-            const labelList& idx = sendIndex_[proci];
-            for (const label i : idx)
-            {
-                tagD.append(local.tag[i]); idxD.append(i);
-                procD.append(proci);
-                xD.append(local.x[i]); vD.append(local.v[i]);
-                wD.append(local.omega[i]); rD.append(local.r[i]);
-            }
-            recvCount_[proci] = idx.size();
-            continue;
+            const scalar* b = &buf[nPer*j];
+            tagD.append(label(b[0])); idxD.append(label(b[1]));
+            procD.append(proci);
+            xD.append(point(b[2], b[3], b[4]));
+            vD.append(vector(b[5], b[6], b[7]));
+            wD.append(vector(b[8], b[9], b[10]));
+            rD.append(b[11]);
         }
-        UIPstream is(proci, pBufs);
-        labelList t, ix; pointField xx; vectorField vv, ww; scalarField rr;
-        is >> t >> ix >> xx >> vv >> ww >> rr;
-        recvCount_[proci] = t.size();
-        tagD.append(t); idxD.append(ix);
-        procD.append(labelList(t.size(), proci));
-        xD.append(xx); vD.append(vv); wD.append(ww); rD.append(rr);
     }
 
     here.x.transfer(xD); here.v.transfer(vD); here.omega.transfer(wD);
@@ -162,36 +169,26 @@ void Foam::granular::particleExchange::distribute
     }
 
     // Reply: which fluid rank owns each DEM particle
-    PstreamBuffers rBufs(Pstream::commsTypes::nonBlocking);
-    List<DynamicList<label>> ownedIdx(nProcs);
-    forAll(here.x, k)
+    List<labelList> ownedSend(nProcs), ownedRecv;
     {
-        if (here.owned[k]) ownedIdx[here.origProc[k]].append(here.origIndex[k]);
+        List<DynamicList<label>> ownedIdx(nProcs);
+        forAll(here.x, k)
+        {
+            if (here.owned[k])
+            {
+                ownedIdx[here.origProc[k]].append(here.origIndex[k]);
+            }
+        }
+        forAll(ownedIdx, proci) ownedSend[proci].transfer(ownedIdx[proci]);
     }
-    for (label proci = 0; proci < nProcs; ++proci)
-    {
-        if (proci == Pstream::myProcNo()) continue;
-        UOPstream os(proci, rBufs);
-        os << labelList(ownedIdx[proci]);
-    }
-    rBufs.finishedSends();
+    Pstream::exchange<labelList, label>(ownedSend, ownedRecv);
 
     owner_.setSize(local.size());
     owner_ = -1;
     labelList nOwners(local.size(), 0);
-    for (label proci = 0; proci < nProcs; ++proci)
+    forAll(ownedRecv, proci)
     {
-        labelList idx;
-        if (proci == Pstream::myProcNo())
-        {
-            idx = ownedIdx[proci];
-        }
-        else
-        {
-            UIPstream is(proci, rBufs);
-            is >> idx;
-        }
-        for (const label i : idx)
+        for (const label i : ownedRecv[proci])
         {
             if (owner_[i] < 0) owner_[i] = proci;
             ++nOwners[i];
@@ -213,9 +210,8 @@ void Foam::granular::particleExchange::distribute
     // lowest rank so the reaction force enters the fluid once.
     if (Pstream::parRun())
     {
-        PstreamBuffers oBufs(Pstream::commsTypes::nonBlocking);
-        // Tell every rank which of its claims stand: send the list of
-        // duplicated indices with the chosen owner to all fluid ranks.
+        // Tell every rank which of its claims stand: the duplicated
+        // indices with the chosen owner go to all fluid ranks.
         labelList dupIdx, dupOwner;
         {
             DynamicList<label> a, b;
@@ -225,18 +221,15 @@ void Foam::granular::particleExchange::distribute
             }
             dupIdx.transfer(a); dupOwner.transfer(b);
         }
+        labelList packed(2*dupIdx.size());
+        forAll(dupIdx, j) { packed[2*j] = dupIdx[j]; packed[2*j+1] = dupOwner[j]; }
+        List<labelList> dupSend(nProcs, packed), dupRecv;
+        Pstream::exchange<labelList, label>(dupSend, dupRecv);
         for (label proci = 0; proci < nProcs; ++proci)
         {
-            if (proci == Pstream::myProcNo()) continue;
-            UOPstream os(proci, oBufs);
-            os << dupIdx << dupOwner;
-        }
-        oBufs.finishedSends();
-        for (label proci = 0; proci < nProcs; ++proci)
-        {
-            labelList di, dw;
-            if (proci == Pstream::myProcNo()) { di = dupIdx; dw = dupOwner; }
-            else { UIPstream is(proci, oBufs); is >> di >> dw; }
+            const labelList& pk = dupRecv[proci];
+            labelList di(pk.size()/2), dw(pk.size()/2);
+            forAll(di, j) { di[j] = pk[2*j]; dw[j] = pk[2*j+1]; }
             if (di.empty()) continue;
             Map<label> chosen(2*di.size());
             forAll(di, j) chosen.insert(di[j], dw[j]);
@@ -276,30 +269,30 @@ void Foam::granular::particleExchange::returnForces
         }
     }
 
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    for (label proci = 0; proci < nProcs; ++proci)
+    List<scalarList> sendBuf(nProcs), recvBuf;
+    forAll(idx, proci)
     {
-        if (proci == Pstream::myProcNo()) continue;
-        UOPstream os(proci, pBufs);
-        os << labelList(idx[proci]) << vectorField(val[proci]);
+        scalarList& buf = sendBuf[proci];
+        buf.setSize(4*idx[proci].size());
+        forAll(idx[proci], j)
+        {
+            buf[4*j] = idx[proci][j];
+            buf[4*j + 1] = val[proci][j].x();
+            buf[4*j + 2] = val[proci][j].y();
+            buf[4*j + 3] = val[proci][j].z();
+        }
     }
-    pBufs.finishedSends();
+    Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
     fLocal.setSize(owner_.size());
     fLocal = Zero;
-    for (label proci = 0; proci < nProcs; ++proci)
+    forAll(recvBuf, proci)
     {
-        labelList ii;
-        vectorField ff;
-        if (proci == Pstream::myProcNo())
+        const scalarList& buf = recvBuf[proci];
+        for (label j = 0; 4*j < buf.size(); ++j)
         {
-            ii = idx[proci]; ff = val[proci];
+            fLocal[label(buf[4*j])] =
+                vector(buf[4*j + 1], buf[4*j + 2], buf[4*j + 3]);
         }
-        else
-        {
-            UIPstream is(proci, pBufs);
-            is >> ii >> ff;
-        }
-        forAll(ii, j) fLocal[ii[j]] = ff[j];
     }
 }

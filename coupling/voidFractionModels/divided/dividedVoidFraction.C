@@ -79,7 +79,7 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
                         }
                     }
                 }
-                if (c < 0) c = mesh_.findCell(p, polyMesh::FACE_PLANES);
+                if (c < 0) c = mesh_.findCell(p);
             }
             if (c >= 0)
             {

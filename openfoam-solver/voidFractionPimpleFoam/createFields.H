@@ -33,5 +33,5 @@ surfaceScalarField phi
 
 label pRefCell = 0;
 scalar pRefValue = 0.0;
-setRefCell(p, piso.dict(), pRefCell, pRefValue);
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());

@@ -3,7 +3,14 @@ volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField epsf("epsf", fvc::interpolate(voidfraction));
-surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
+// Superficial predicted flux; ddtCorr keeps the Rhie-Chow coupling strong
+// when rAU ~ dt is small (without it a velocity checkerboard appears)
+surfaceScalarField phiHbyA
+(
+    "phiHbyA",
+    epsf*fvc::flux(HbyA)
+  + fvc::interpolate(voidfraction*rAU)*fvc::ddtCorr(voidfraction, U, phi)
+);
 
 // Coefficient of grad p in the face velocity
 surfaceScalarField Dp("Dp", rAUf);
@@ -12,20 +19,23 @@ if (coupling.epsGradP())
     Dp *= epsf;
 }
 
-while (piso.correctNonOrthogonal())
+surfaceScalarField pFlux("pFlux", 0*phi);
+
+while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
         fvm::laplacian(epsf*Dp, p)
      ==
-        fvc::div(epsf*phiHbyA) + fvc::ddt(voidfraction)
+        fvc::div(phiHbyA) + fvc::ddt(voidfraction)
     );
     pEqn.setReference(pRefCell, pRefValue);
-    pEqn.solve(mesh.solver(p.select(piso.finalInnerIter())));
+    pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
 
-    if (piso.finalNonOrthogonalIter())
+    if (pimple.finalNonOrthogonalIter())
     {
-        phi = epsf*phiHbyA - pEqn.flux();
+        pFlux = pEqn.flux();
+        phi = phiHbyA - pFlux;
     }
 }
 
@@ -35,6 +45,9 @@ while (piso.correctNonOrthogonal())
         mag(contErr)().weightedAverage(mesh.V()).value();
 }
 
+// The Gauss gradient sums to zero over a closed or periodic mesh, so this
+// update keeps the fluid momentum budget exact (a flux reconstruction
+// would not)
 if (coupling.epsGradP())
 {
     U = HbyA - rAU*voidfraction*fvc::grad(p);

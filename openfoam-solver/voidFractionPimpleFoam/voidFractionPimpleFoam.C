@@ -1,16 +1,16 @@
 /*---------------------------------------------------------------------------*\
 Application
-    voidFractionPisoFoam
+    voidFractionPimpleFoam
 
 Description
     Transient incompressible laminar flow through moving particles, with the
-    porosity-weighted equations of SPEC eqs. (3)-(4) (PISO) and the
+    porosity-weighted equations of SPEC eqs. (3)-(4) (PIMPLE/PISO) and the
     particles advanced by LIGGGHTS in the same processes (coupling library
     libgranularCoupling, dictionary constant/couplingProperties).
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "pisoControl.H"
+#include "pimpleControl.H"
 #include "granularCoupling.H"
 #include "clockTime.H"
 
@@ -25,11 +25,16 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    pisoControl piso(mesh);
+    pimpleControl pimple(mesh);
 
     #include "createFields.H"
 
     granular::granularCoupling coupling(mesh, voidfraction);
+    if (!phi.headerOk())
+    {
+        // the flux of the initial U with the initial particles' porosity
+        phi = fvc::interpolate(voidfraction)*fvc::flux(U);
+    }
 
     const dimensionedScalar nu("nu", dimViscosity, coupling.nu());
     const dimensionedVector gStudy("g", dimAcceleration, coupling.g());
@@ -50,11 +55,17 @@ int main(int argc, char *argv[])
         coupling.startFluid();
         surfaceScalarField nuEps("nuEps", fvc::interpolate(voidfraction)*nu);
 
-        #include "UEqn.H"
-
-        while (piso.correct())
+        // Outer correctors re-evaluate the lagged H(U) so that the fluid's
+        // momentum budget closes to the solver tolerance when asked to;
+        // nOuterCorrectors 1 is PISO.
+        while (pimple.loop())
         {
-            #include "pEqn.H"
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
         }
         coupling.endFluid();
 

@@ -15,7 +15,7 @@ if (coupling.fluidGravity())
 
 UEqn.relax();
 
-if (piso.momentumPredictor())
+if (pimple.momentumPredictor())
 {
     if (coupling.epsGradP())
     {

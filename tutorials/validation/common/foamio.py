@@ -1,0 +1,48 @@
+"""Minimal readers for OpenFOAM ASCII fields and case parameter files."""
+import os
+import re
+
+
+def read_params(path):
+    out = {}
+    for line in open(path):
+        m = re.match(r"\s*([A-Za-z_]\w*)\s+([^;]+);", line)
+        if m:
+            try:
+                out[m.group(1)] = float(m.group(2))
+            except ValueError:
+                out[m.group(1)] = m.group(2).strip()
+    return out
+
+
+def latest_time(case):
+    times = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, name)) and t > 0:
+            times.append((t, name))
+    return max(times)[1] if times else "0"
+
+
+def read_internal(path, ncells=None):
+    """internalField of a volScalarField/volVectorField: list of floats or
+    of tuples."""
+    txt = open(path).read()
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", txt)
+    if m:
+        v = m.group(1).strip()
+        val = tuple(map(float, v.strip("()").split())) if v.startswith("(") else float(v)
+        return [val] * (ncells or 1)
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", txt)
+    if not m:
+        raise ValueError(f"{path}: no internalField")
+    n = int(m.group(2))
+    body = txt[m.end():]
+    if m.group(1) == "scalar":
+        vals = body.split(None, n)[:n]
+        return [float(x) for x in vals]
+    vecs = re.findall(r"\(([^()]*)\)", body)[:n]
+    return [tuple(map(float, v.split())) for v in vecs]

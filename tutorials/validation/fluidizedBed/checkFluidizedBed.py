@@ -1,0 +1,71 @@
+"""Checks fluidizedBed runs: porosity of the bed interior, time-averaged
+after averageFrom, from particle counts (independent of the solver's
+void-fraction model): eps = 1 - n V_p / (A dz) over the middle half of the
+bed height H = 2 <z>."""
+import glob
+import math
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import foamio  # noqa: E402
+import references as ref  # noqa: E402
+
+
+def bed_porosity(run, p):
+    d = p["d"]
+    vp = math.pi * d ** 3 / 6
+    area = p["width"] ** 2
+    dt = p["dtFluid"] / p["nDem"]
+    vals = []
+    for f in glob.glob(os.path.join(run, "DEM", "post", "dump.*.txt")):
+        step = int(re.findall(r"dump\.(\d+)\.txt", f)[0])
+        if step * dt < p["averageFrom"]:
+            continue
+        lines = open(f).read().split("\n")
+        i = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
+        z = [float(l.split()[4]) for l in lines[i + 1:] if l.strip()]
+        h = 2 * sum(z) / len(z)
+        n = sum(1 for zz in z if 0.25 * h <= zz < 0.75 * h)
+        vals.append(1 - n * vp / (area * 0.5 * h))
+    if not vals:
+        raise RuntimeError(f"{run}: no dumps after averageFrom")
+    m = sum(vals) / len(vals)
+    sd = math.sqrt(sum((v - m) ** 2 for v in vals) / max(len(vals) - 1, 1))
+    return m, sd, len(vals)
+
+
+def main(runs):
+    ok = True
+    for run in runs:
+        p = foamio.read_params(os.path.join(run, "caseParameters"))
+        cp = open(os.path.join(run, "constant", "couplingProperties")).read()
+        model = re.search(r"modelType\s+(\w+);", cp).group(1)
+        gradp = re.search(r"pressureGradientForce\s+(\w+);", cp).group(1)
+        d, rp, rho = p["d"], p["rhoP"], p["rhoF"]
+        mu = rho * p["nuF"]
+        us = p["Us"]
+        eps, sd, n = bed_porosity(run, p)
+        e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu)
+        e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu)
+        e_wrong = ref.bed_porosity_drag_only(us, d, rp, rho, mu)
+        err_bal = abs(eps - e_bal) / e_bal
+        err_rz = abs(eps - e_rz) / e_rz
+        consistent = model == "B" or (model == "A" and gradp in ("yes", "on", "true"))
+        if consistent:
+            good = err_bal < 0.03 and err_rz < 0.05
+            target = "balance 3 %, RZ 5 %"
+        else:
+            good = err_bal > 0.10
+            target = "inconsistent pairing: must miss the balance by > 10 %"
+        ok = ok and good
+        print(f"{run}: eps = {eps:.4f} +- {sd:.4f} ({n} dumps); balance "
+              f"{e_bal:.4f} ({100 * err_bal:.2f} %), Richardson-Zaki {e_rz:.4f} "
+              f"(n = {nrz:.3f}, {100 * err_rz:.2f} %), drag-only balance "
+              f"{e_wrong:.4f}; target: {target} -> {'ok' if good else 'MISS'}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

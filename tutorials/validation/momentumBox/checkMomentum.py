@@ -1,0 +1,58 @@
+"""Momentum budget of validation 5.
+
+Per coupling step n (postProcessing/coupling/momentum_0.dat): fluid
+momentum Pf, particle momentum Pp, force held on the particles Fp (drag +
+buoyancy) and the fluid reaction Ff (= -drag). Velocity Verlet applies the
+force held in step n for N - 1/2 DEM steps and the last half kick in step
+n+1, so the particles' booked momentum is Pp + dt_dem Fp / 2. Then
+    P*_n = Pf_n + Pp_n + dt_dem Fp_n / 2
+must grow by dt_f (M g + B) per step, B = Fp + Ff the buoyancy. The
+first coupling step is left out: LIGGGHTS's setup evaluates the first
+force before the first half kick, so that step applies it N full steps.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import foamio  # noqa: E402
+
+
+def main(run):
+    p = foamio.read_params(os.path.join(run, "caseParameters"))
+    dtf = p["dtFluid"]
+    dtd = dtf / p["nDem"]
+    rows = [list(map(float, l.split())) for l in
+            open(os.path.join(run, "postProcessing", "coupling", "momentum_0.dat"))
+            if not l.startswith("#")]
+    n_part = rows[0][13]
+    m = n_part * p["rhoP"] * math.pi * p["d"] ** 3 / 6
+    g = (0.0, 0.0, -9.81)
+    worst_budget = 0.0
+    ext_total = 0.0
+    for a, b in zip(rows[1:], rows[2:]):
+        ff, fp, pf, pp = b[1:4], b[4:7], b[7:10], b[10:13]
+        ffa, fpa, pfa, ppa = a[1:4], a[4:7], a[7:10], a[10:13]
+        for k in range(3):
+            star_b = pf[k] + pp[k] + 0.5 * dtd * fp[k]
+            star_a = pfa[k] + ppa[k] + 0.5 * dtd * fpa[k]
+            ext = dtf * (m * g[k] + (fp[k] + ff[k]))
+            scale = dtf * m * 9.81
+            worst_budget = max(worst_budget, abs(star_b - star_a - ext) / scale)
+        ext_total += dtf * m * 9.81
+    # equal and opposite drag: the solver's own per-step figure
+    mismatch = None
+    logf = os.path.join(run, "log.voidFractionPimpleFoam")
+    for line in open(logf):
+        if "max relative mismatch" in line:
+            mismatch = float(line.split()[-1])
+    print(f"momentumBox: {len(rows)} coupling steps, {int(n_part)} particles; "
+          f"worst per-step budget error {worst_budget:.3e} of the step's "
+          f"external impulse (target 1e-10); drag exchange mismatch "
+          f"{mismatch:.3e} (target 1e-12)")
+    ok = worst_budget < 1e-10 and mismatch is not None and mismatch < 1e-12
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))
