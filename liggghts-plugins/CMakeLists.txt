@@ -1,4 +1,14 @@
-# placeholder, replaced by the plugin library build
-add_library(granularPlugins SHARED src/plugin_registry.cpp)
+# Plugin fix styles for Debian's stock libliggghts (registered at run time by
+# gfPlugins::registerAll), and the DEM-only driver granularDEM.
+add_library(granularPlugins SHARED
+  src/plugin_registry.cpp
+  src/register_all.cpp
+  src/gf_fix_util.cpp
+  src/fix_wall_electrostatic.cpp
+  src/fix_rolling_cdt.cpp
+  src/fix_breakage_ghadiri.cpp)
 target_include_directories(granularPlugins PUBLIC src ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(granularPlugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+
+add_executable(granularDEM src/main_dem.cpp)
+target_link_libraries(granularDEM PRIVATE granularPlugins)

@@ -188,10 +188,9 @@ Foam::granular::granularCoupling::granularCoupling
     const fileName restartDir("DEM/restart");
     const fileName restartFile =
         restartDir/("liggghts.restart." + mesh.time().timeName());
-    const bool restarting =
-        mesh.time().value() > mesh.time().startTime().value() - 1
-     && mesh.time().timeIndex() == 0
-     && mesh.time().value() > 0;
+    // A run that starts after t = 0 continues an earlier one (OpenFOAM's
+    // timeIndex comes from the time directory, so it cannot tell)
+    const bool restarting = mesh.time().value() > 0;
     if (restarting && !isFile(restartFile))
     {
         FatalErrorInFunction

@@ -23,3 +23,19 @@ endif()
 gf_case_test(tutorial_verticalPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/verticalPipe
              settleTime=0.05 endTime=0.02 writeInterval=0.01)
+
+add_test(NAME validation_momentumBox
+         COMMAND ${RUNCASE} ${GF_TUT}/validation/momentumBox ${GF_WORK}/validation_momentumBox)
+add_test(NAME validation_fluidizedBed
+         COMMAND ${RUNCASE} ${GF_TUT}/validation/fluidizedBed ${GF_WORK}/validation_fluidizedBed)
+add_test(NAME validation_parallelConsistency
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runParallelCase.sh ${GF_TUT}/validation ${GF_WORK}/validation_parallel)
+add_test(NAME tutorial_restartRoundTrip
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restartRoundTrip.sh ${GF_WORK}/tutorial_restart)
+set_tests_properties(validation_momentumBox validation_fluidizedBed validation_parallelConsistency
+                     PROPERTIES LABELS validation TIMEOUT 1800 ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+set_tests_properties(tutorial_restartRoundTrip PROPERTIES LABELS tutorial TIMEOUT 900
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the fluidized-bed and parallel cases use both cores themselves
+set_tests_properties(validation_fluidizedBed validation_parallelConsistency
+                     PROPERTIES RUN_SERIAL TRUE)

@@ -6,6 +6,9 @@ set -u
 case="$1"; work="$2"; shift 2
 rm -rf "$work"; mkdir -p "$(dirname "$work")"
 cp -r "$case" "$work"
+# validation checkers import the shared references from ../common
+[ -d "$(dirname "$case")/common" ] && cp -r "$(dirname "$case")/common" "$(dirname "$work")/"
+rm -rf "$work"/run-* "$work"/run "$work"/log.*
 for kv in "$@"; do
     k="${kv%%=*}"; v="${kv#*=}"
     grep -q "^$k[[:space:]]" "$work/caseParameters" ||

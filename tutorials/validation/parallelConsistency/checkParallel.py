@@ -12,9 +12,7 @@ import foamio  # noqa: E402
 from checkFluidizedBed import bed_porosity  # noqa: E402
 
 
-def last_positions(run):
-    files = glob.glob(os.path.join(run, "DEM", "post", "dump.*.txt"))
-    f = max(files, key=lambda p: int(re.findall(r"dump\.(\d+)\.txt", p)[0]))
+def read_dump(f):
     lines = open(f).read().split("\n")
     i = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
     pos = {}
@@ -22,13 +20,23 @@ def last_positions(run):
         if l.strip():
             c = l.split()
             pos[int(c[0])] = tuple(map(float, c[2:5]))
-    return os.path.basename(f), pos
+    return pos
+
+
+def positions_by_start(run):
+    """Final positions keyed by each particle's initial position: LIGGGHTS
+    numbers atoms per processor, so ids differ between decompositions."""
+    files = glob.glob(os.path.join(run, "DEM", "post", "dump.*.txt"))
+    key = lambda p: int(re.findall(r"dump\.(\d+)\.txt", p)[0])
+    first, last = min(files, key=key), max(files, key=key)
+    p0, p1 = read_dump(first), read_dump(last)
+    return os.path.basename(last), {tuple(round(c, 9) for c in p0[i]): p1[i] for i in p0}
 
 
 def main():
     ok = True
-    fs, ps = last_positions("run-short-serial")
-    fp, pp = last_positions("run-short-np2")
+    fs, ps = positions_by_start("run-short-serial")
+    fp, pp = positions_by_start("run-short-np2")
     h = foamio.read_params("run-short-serial/caseParameters")["height"]
     same_ids = set(ps) == set(pp)
     dev = max(math.dist(ps[i], pp[i]) for i in ps) / h if same_ids else float("inf")

@@ -1,0 +1,706 @@
+#include "fix_breakage_ghadiri.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "gf_placement.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <mpi.h>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using gfPlugins::argReal;
+using gfPlugins::fail;
+using gfPlugins::needValues;
+namespace L = gfPlugins::law;
+
+namespace {
+const char *kStyle = "breakage/ghadiri";
+}
+
+FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), fileName_("breakage_events.txt"), fp_(nullptr),
+      restarted_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
+      list_(nullptr), restartTime_(0), restartStep_(0), nChip_(0), nFrag_(0),
+      nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
+      overlapMax_(0.01), waitMax_(2000), nBlocked_(0) {
+  for (int i = 3; i < narg;) {
+    const char *k = arg[i];
+    auto positive = [&](double &dst) {
+      needValues(error, kStyle, narg, i, 1, k, "one value > 0");
+      dst = argReal(error, kStyle, k, arg[i + 1]);
+      if (dst <= 0.0)
+        fail(error, std::string("Illegal fix breakage/ghadiri command: "
+                                "keyword '") +
+                        k + "' must be > 0");
+      i += 2;
+    };
+    if (strcmp(k, "v_chip") == 0) {
+      positive(p_.vChip);
+    } else if (strcmp(k, "v_frag") == 0) {
+      positive(p_.vFrag);
+    } else if (strcmp(k, "coeff") == 0) {
+      positive(p_.coeff);
+    } else if (strcmp(k, "d_cut") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "one value >= 0 (m)");
+      p_.dCut = argReal(error, kStyle, k, arg[i + 1]);
+      if (p_.dCut < 0.0)
+        fail(error, "Illegal fix breakage/ghadiri command: keyword 'd_cut' "
+                    "must be >= 0");
+      i += 2;
+    } else if (strcmp(k, "overlap_max") == 0) {
+      needValues(error, kStyle, narg, i, 1, k,
+                 "one value >= 0 (overlap / smaller diameter)");
+      overlapMax_ = argReal(error, kStyle, k, arg[i + 1]);
+      if (overlapMax_ < 0.0)
+        fail(error, "Illegal fix breakage/ghadiri command: keyword "
+                    "'overlap_max' must be >= 0");
+      i += 2;
+    } else if (strcmp(k, "wait_max") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "one integer >= 0 (steps)");
+      waitMax_ = gfPlugins::argInt(error, kStyle, k, arg[i + 1]);
+      if (waitMax_ < 0)
+        fail(error, "Illegal fix breakage/ghadiri command: keyword "
+                    "'wait_max' must be >= 0");
+      i += 2;
+    } else if (strcmp(k, "file") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "a file name");
+      fileName_ = arg[i + 1];
+      i += 2;
+    } else if (strcmp(k, "wall") == 0) {
+      needValues(error, kStyle, narg, i, 7, k, "'plane px py pz nx ny nz'");
+      if (strcmp(arg[i + 1], "plane") != 0)
+        fail(error, std::string("Illegal fix breakage/ghadiri command: "
+                                "keyword 'wall' got '") +
+                        arg[i + 1] + "'; allowed value is 'plane'");
+      double p[3], n[3];
+      for (int d = 0; d < 3; ++d) {
+        p[d] = argReal(error, kStyle, k, arg[i + 2 + d]);
+        n[d] = argReal(error, kStyle, k, arg[i + 5 + d]);
+      }
+      if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+        fail(error, "Illegal fix breakage/ghadiri command: keyword 'wall' "
+                    "needs a non-zero normal");
+      walls_->addPlane(p, n);
+      i += 8;
+    } else if (strcmp(k, "primitive_walls") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
+      walls_->setReadPrimitive(
+          gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]));
+      i += 2;
+    } else if (strcmp(k, "particles") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
+      particles_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);
+      i += 2;
+    } else {
+      fail(error, std::string("Illegal fix breakage/ghadiri command: unknown "
+                              "keyword '") +
+                      k +
+                      "'; allowed keywords are v_chip, v_frag, coeff, d_cut, "
+                      "overlap_max, wait_max, file, wall, primitive_walls, "
+                      "particles");
+    }
+  }
+  if (!(p_.vChip < p_.vFrag))
+    fail(error, "Illegal fix breakage/ghadiri command: keywords 'v_chip' and "
+                "'v_frag' must satisfy v_chip < v_frag");
+
+  npart_ = nullptr;
+  part_ = nullptr;
+  contactsKnown_ = false;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nlocal; ++i)
+    npart_[i] = 0;
+  create_attribute = 1;
+
+  nevery = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  restart_global = 1;
+  rad_mass_vary_flag = 1;
+  vector_flag = 1;
+  size_vector = 7;
+  global_freq = 1;
+  extvector = 0;
+}
+
+FixBreakageGhadiri::~FixBreakageGhadiri() {
+  atom->delete_callback(id, 0);
+  memory->destroy(npart_);
+  memory->destroy(part_);
+  if (fp_)
+    fclose(fp_);
+  delete walls_;
+}
+
+int FixBreakageGhadiri::setmask() { return END_OF_STEP | PRE_EXCHANGE; }
+
+void FixBreakageGhadiri::openLog() {
+  if (fp_ || comm->me != 0)
+    return;
+  fp_ = fopen(fileName_.c_str(), restarted_ ? "a" : "w");
+  if (!fp_)
+    error->one(FLERR, ("Fix breakage/ghadiri: cannot open keyword 'file' "
+                       "value " +
+                       fileName_)
+                          .c_str());
+  if (!restarted_)
+    fprintf(
+        fp_,
+        "# step time onset_step x y z v_s mechanism(1=chip,2=frag) d_mother "
+        "d_mother_after d_s n_pieces d_remainder fines_mass "
+        "partner(tag|-1-wall) overlap_rel mother_tag  (mechanism 0 = "
+        "dropped: no room within overlap_max after wait_max steps)\n");
+  fflush(fp_);
+}
+
+void FixBreakageGhadiri::init() {
+  if (comm->nprocs > 1)
+    error->all(FLERR, "Fix breakage/ghadiri supports serial runs only (its "
+                      "contact-onset memory is not migrated between "
+                      "processors)");
+  if (!atom->rmass_flag || !atom->radius_flag)
+    error->all(FLERR, "Fix breakage/ghadiri needs atom_style sphere");
+  walls_->init();
+  // share the pair style's half list when it holds every pair of an owned
+  // atom (newton_pair off); otherwise build a full list of our own
+  usePairList_ = particles_ && force->pair && !force->newton_pair;
+  if (particles_ && !usePairList_) {
+    const int irequest = neighbor->request(this);
+    neighbor->requests[irequest]->pair = 0;
+    neighbor->requests[irequest]->fix = 1;
+    neighbor->requests[irequest]->half = 0;
+    neighbor->requests[irequest]->full = 1;
+  }
+  openLog();
+}
+
+void FixBreakageGhadiri::init_list(int, NeighList *ptr) { list_ = ptr; }
+
+// Contacts already present when a run starts are not impacts.
+void FixBreakageGhadiri::setup(int) {
+  if (!contactsKnown_)
+    detect(false);
+  contactsKnown_ = true;
+}
+
+void FixBreakageGhadiri::end_of_step() {
+  detect(true);
+  int n = static_cast<int>(pending_.size()), nall = 0;
+  MPI_Allreduce(&n, &nall, 1, MPI_INT, MPI_SUM, world);
+  if (nall > 0)
+    next_reneighbor = update->ntimestep + 1;
+}
+
+void FixBreakageGhadiri::detect(bool record) {
+  double **x = atom->x;
+  double **v = atom->v;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  pending_.clear();
+  ncur_.assign(nlocal, 0);
+  cur_.resize(static_cast<size_t>(nlocal) * kMaxPartners);
+
+  auto isNew = [&](int i, int partner) { return !hasContact(i, partner); };
+  // SPEC section 6 takes v_s at impact, i.e. at contact onset. The pieces
+  // are created only when that contact ends: created at onset they would
+  // keep the approach velocity, hit the same partner again a step later and
+  // break again in a spurious cascade. At separation they inherit the
+  // rebound velocity instead.
+  auto consider = [&](int i, int partner, double vs, const double *n) {
+    if (ncur_[i] < kMaxPartners)
+      cur_[static_cast<size_t>(i) * kMaxPartners + ncur_[i]++] = partner;
+    auto it = impacts_.find(tag[i]);
+    if (it != impacts_.end() && it->second.partner == partner)
+      for (int k = 0; k < 3; ++k)
+        it->second.n[k] = n[k];
+    if (!record || !isNew(i, partner))
+      return;
+    if (L::breakMode(p_, vs) == L::NO_BREAK)
+      return;
+    if (it == impacts_.end() || vs > it->second.vs) {
+      Event e;
+      e.i = i;
+      e.tag = tag[i];
+      e.partner = partner;
+      e.vs = vs;
+      e.onsetStep = static_cast<double>(update->ntimestep);
+      e.waitSince = -1.0;
+      for (int k = 0; k < 3; ++k)
+        e.n[k] = n[k];
+      impacts_[tag[i]] = e;
+    }
+  };
+
+  NeighList *nl = usePairList_ ? force->pair->list : list_;
+  if (particles_ && nl) {
+    for (int ii = 0; ii < nl->inum; ++ii) {
+      const int i = nl->ilist[ii];
+      const int *jlist = nl->firstneigh[i];
+      for (int jj = 0; jj < nl->numneigh[i]; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double rsum = radius[i] + radius[j];
+        if (r2 >= rsum * rsum || r2 <= 0.0)
+          continue;
+        const double r = std::sqrt(r2);
+        const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+        // SPEC section 6: v_s is the normal part of the relative velocity
+        const double vs =
+            std::fabs((v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1] +
+                      (v[i][2] - v[j][2]) * n[2]);
+        if (mask[i] & groupbit)
+          consider(i, tag[j], vs, n);
+        if (usePairList_ && j < nlocal && (mask[j] & groupbit)) {
+          const double nj[3] = {-n[0], -n[1], -n[2]};
+          consider(j, tag[i], vs, nj);
+        }
+      }
+    }
+  }
+  if (walls_->count() > 0) {
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit))
+        continue;
+      wc_.clear();
+      walls_->contacts(x[i], radius[i], 0.0, wc_);
+      for (const gfPlugins::WallContact &c : wc_) {
+        if (c.overlap <= 0.0)
+          continue;
+        const double vs =
+            std::fabs(v[i][0] * c.n[0] + v[i][1] * c.n[1] + v[i][2] * c.n[2]);
+        consider(i, -1 - c.wall, vs, c.n);
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    npart_[i] = ncur_[i];
+    for (int q = 0; q < ncur_[i]; ++q)
+      part_[i][q] = cur_[static_cast<size_t>(i) * kMaxPartners + q];
+  }
+  if (!record || impacts_.empty())
+    return;
+  for (int i = 0; i < nlocal; ++i) {
+    auto it = impacts_.find(tag[i]);
+    if (it == impacts_.end())
+      continue;
+    const bool touching =
+        it->second.waitSince < 0.0 && hasContact(i, it->second.partner);
+    if (touching)
+      continue;
+    it->second.i = i;
+    pending_.push_back(it->second);
+    impacts_.erase(it);
+  }
+}
+
+void FixBreakageGhadiri::pre_exchange() {
+  if (next_reneighbor != update->ntimestep)
+    return;
+  next_reneighbor = -1;
+
+  // atom arrays are re-read after every create_atom(): it may reallocate
+  const double time = simTime();
+  std::vector<int> toDelete;
+  // tags of new pieces are only known after tag_extend(); remember the
+  // local index of each and the mother whose contacts it inherits
+  std::vector<std::pair<int, int>> inherit;
+  int created = 0;
+
+  for (int f = 0; f < modify->nfix; ++f)
+    modify->fix[f]->pre_set_arrays();
+
+  // Snapshot of everything a piece could overlap; create_atom() overwrites
+  // ghost slots, and pieces placed earlier in this call must count too.
+  bodies_.clear();
+  double rmax = 0.0;
+  for (int j = 0; j < atom->nlocal + atom->nghost; ++j) {
+    Body b = {{atom->x[j][0], atom->x[j][1], atom->x[j][2]},
+              atom->radius[j],
+              atom->tag[j]};
+    bodies_.push_back(b);
+    rmax = std::max(rmax, atom->radius[j]);
+  }
+  // Candidate axes for the layout: the direction away from the impact
+  // partner first (usually free right after a rebound), then a Fibonacci
+  // set of 48 directions.
+  const int nDir = 48;
+  std::vector<std::array<double, 3>> dirs;
+  for (int q = 0; q < nDir; ++q) {
+    const double zq = 1.0 - (2.0 * q + 1.0) / nDir;
+    const double rq = std::sqrt(1.0 - zq * zq);
+    const double ph = q * 2.399963229728653;
+    dirs.push_back({rq * std::cos(ph), rq * std::sin(ph), zq});
+  }
+  std::vector<Event> retry;
+
+  std::vector<L::Piece> pieces, trial;
+  std::vector<int> near;
+  for (const Event &e : pending_) {
+    const int i = e.i;
+    if (i >= atom->nlocal || atom->tag[i] != e.tag)
+      continue;
+    const double m0 = atom->rmass[i];
+    const double d0 = 2.0 * atom->radius[i];
+    const double rho = m0 / L::sphereVolume(d0);
+    const L::BreakResult br = L::ghadiriBreak(p_, rho, e.vs, d0);
+    if (br.mode == L::NO_BREAK)
+      continue;
+    const double c[3] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+    std::vector<L::Piece> local;
+    const double renc = L::localLayout(br, d0, local);
+    double protrusion =
+        local.empty() ? 0.0 : L::orientLayout(local, renc, d0, e.n, pieces);
+    if (local.empty())
+      pieces.clear();
+    // bodies that any layout could reach: within R + 2 protrusion + rmax
+    near.clear();
+    const double reach = 0.5 * d0 + 2.0 * protrusion + rmax;
+    for (size_t b = 0; b < bodies_.size(); ++b) {
+      if (bodies_[b].tag == e.tag)
+        continue;
+      double d2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+        d2 += (bodies_[b].x[k] - c[k]) * (bodies_[b].x[k] - c[k]);
+      if (d2 < reach * reach)
+        near.push_back(static_cast<int>(b));
+    }
+    double score = placementScore(pieces, c, near);
+    for (int q = 0; q < nDir && score > 0.0; ++q) {
+      const double tp = L::orientLayout(local, renc, d0, dirs[q].data(), trial);
+      const double ts = placementScore(trial, c, near);
+      if (ts < score) {
+        score = ts;
+        pieces.swap(trial);
+        protrusion = tp;
+      }
+    }
+    if (score > overlapMax_) {
+      // no room now: retry on later steps, drop after wait_max steps
+      Event w = e;
+      if (w.waitSince < 0.0)
+        w.waitSince = static_cast<double>(update->ntimestep);
+      if (update->ntimestep - w.waitSince < waitMax_) {
+        retry.push_back(w);
+        continue;
+      }
+      nBlocked_ += 1.0;
+      if (fp_)
+        fprintf(fp_,
+                BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g 0 %.12g "
+                              "%.12g 0 0 0 0 %d %.12g %d\n",
+                update->ntimestep, time, e.onsetStep, c[0], c[1], c[2], e.vs,
+                d0, d0, e.partner, score, e.tag);
+      continue;
+    }
+    protrusion = std::max(score, 0.0);
+    maxProtrusion_ = std::max(maxProtrusion_, protrusion);
+    for (const L::Piece &pc : pieces) {
+      Body b = {
+          {c[0] + pc.x[0], c[1] + pc.x[1], c[2] + pc.x[2]}, 0.5 * pc.d, -1};
+      bodies_.push_back(b);
+    }
+    double v[3], om[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = atom->v[i][k];
+      om[k] = atom->omega[i][k];
+    }
+    double fines = rho * br.vFines;
+    double massOthers = 0.0;
+
+    if (pieces.empty()) {
+      // everything is below the cut: the mother leaves as fines
+      fines = m0;
+      toDelete.push_back(i);
+      nDeleted_ += 1.0;
+    } else {
+      // pieces 1.. become new atoms; the mother keeps piece 0 and takes the
+      // exact remaining mass, so that sum(masses) + fines == m0 up to one
+      // rounding per piece
+      for (size_t p = 1; p < pieces.size(); ++p) {
+        double xp[3];
+        for (int k = 0; k < 3; ++k)
+          xp[k] = c[k] + pieces[p].x[k];
+        const double mp = rho * L::sphereVolume(pieces[p].d);
+        atom->avec->create_atom(atom->type[i], xp);
+        const int m = atom->nlocal - 1;
+        atom->mask[m] = atom->mask[i];
+        for (int k = 0; k < 3; ++k) {
+          atom->v[m][k] = v[k];
+          atom->omega[m][k] = om[k];
+        }
+        atom->radius[m] = 0.5 * pieces[p].d;
+        atom->rmass[m] = mp;
+        if (atom->density)
+          atom->density[m] = rho;
+        for (int f = 0; f < modify->nfix; ++f)
+          if (modify->fix[f]->create_attribute)
+            modify->fix[f]->set_arrays(m);
+        npart_[m] = npart_[i];
+        for (int q = 0; q < npart_[i]; ++q)
+          part_[m][q] = part_[i][q];
+        inherit.push_back(std::make_pair(m, e.tag));
+        massOthers += mp;
+        ++created;
+      }
+      const double mMother = m0 - massOthers - fines;
+      atom->rmass[i] = mMother;
+      atom->radius[i] = 0.5 * L::diameterOfVolume(mMother / rho);
+      for (int k = 0; k < 3; ++k)
+        atom->x[i][k] = c[k] + pieces[0].x[k];
+    }
+    finesMass_ += fines;
+    if (br.mode == L::CHIPPING)
+      nChip_ += 1.0;
+    else
+      nFrag_ += 1.0;
+    nInserted_ += static_cast<double>(pieces.empty() ? 0 : pieces.size() - 1);
+
+    if (fp_) {
+      fprintf(fp_,
+              BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g %d %.12g "
+                            "%.12g %.12g %d %.12g %.12g %d %.12g %d\n",
+              update->ntimestep, time, e.onsetStep, c[0], c[1], c[2], e.vs,
+              int(br.mode), d0, pieces.empty() ? 0.0 : 2.0 * atom->radius[i],
+              br.dSmall, br.mode == L::CHIPPING ? br.nPieces : br.nPieces,
+              br.dRemainder, fines, e.partner, protrusion, e.tag);
+    }
+  }
+  if (fp_)
+    fflush(fp_);
+
+  // mother-side contacts are continuing contacts for the pieces (and for
+  // the mother's partners), not new impacts
+  bigint nadd = created;
+  std::sort(toDelete.begin(), toDelete.end());
+  for (auto it = toDelete.rbegin(); it != toDelete.rend(); ++it) {
+    const int i = *it;
+    // fix the inherit list if the last atom moves into slot i
+    const int last = atom->nlocal - 1;
+    for (auto &pr : inherit)
+      if (pr.first == last)
+        pr.first = i;
+    atom->avec->copy(last, i, 1);
+    atom->nlocal--;
+  }
+  bigint nchange = nadd - static_cast<bigint>(toDelete.size()), nall = 0;
+  MPI_Allreduce(&nchange, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  atom->natoms += nall;
+  if (atom->tag_enable)
+    atom->tag_extend();
+  if (atom->map_style) {
+    atom->nghost = 0;
+    atom->map_init();
+    atom->map_set();
+  }
+  // pr.second is the mother's tag; her partners were copied to the piece
+  // at creation, here the partners learn the piece's new tag
+  for (const auto &pr : inherit) {
+    const int m = pr.first;
+    const int newTag = atom->tag[m];
+    for (int q = 0; q < npart_[m]; ++q) {
+      const int partner = part_[m][q];
+      if (partner <= 0)
+        continue;
+      const int j = atom->map(partner);
+      if (j >= 0 && j < atom->nlocal)
+        addPartner(j, newTag);
+    }
+  }
+  pending_.clear();
+  for (const Event &w : retry)
+    impacts_[w.tag] = w;
+  if (!retry.empty())
+    next_reneighbor = update->ntimestep + 1;
+}
+
+// Largest overlap of a layout with the nearby bodies and the walls, relative
+// to the smaller diameter of each touching pair (<= 0: nothing touches).
+double FixBreakageGhadiri::placementScore(const std::vector<L::Piece> &pcs,
+                                          const double *c,
+                                          const std::vector<int> &near) {
+  double worst = -1.0;
+  for (const L::Piece &pc : pcs) {
+    const double x[3] = {c[0] + pc.x[0], c[1] + pc.x[1], c[2] + pc.x[2]};
+    const double r = 0.5 * pc.d;
+    for (int b : near) {
+      const Body &o = bodies_[b];
+      const double d = std::sqrt((x[0] - o.x[0]) * (x[0] - o.x[0]) +
+                                 (x[1] - o.x[1]) * (x[1] - o.x[1]) +
+                                 (x[2] - o.x[2]) * (x[2] - o.x[2]));
+      worst = std::max(worst, (r + o.r - d) / (2.0 * std::min(r, o.r)));
+    }
+    wc_.clear();
+    walls_->contacts(x, r, 0.0, wc_);
+    for (const gfPlugins::WallContact &w : wc_)
+      worst = std::max(worst, w.overlap / (2.0 * r));
+  }
+  return worst;
+}
+
+bool FixBreakageGhadiri::hasContact(int i, int p) const {
+  for (int q = 0; q < npart_[i]; ++q)
+    if (part_[i][q] == p)
+      return true;
+  return false;
+}
+
+void FixBreakageGhadiri::addPartner(int i, int p) {
+  if (!hasContact(i, p) && npart_[i] < kMaxPartners)
+    part_[i][npart_[i]++] = p;
+}
+
+void FixBreakageGhadiri::grow_arrays(int nmax) {
+  memory->grow(npart_, nmax, "breakage/ghadiri:npart");
+  memory->grow(part_, nmax, kMaxPartners, "breakage/ghadiri:part");
+}
+
+void FixBreakageGhadiri::copy_arrays(int i, int j, int) {
+  npart_[j] = npart_[i];
+  for (int q = 0; q < npart_[i]; ++q)
+    part_[j][q] = part_[i][q];
+}
+
+// atoms created by other fixes start without contacts
+void FixBreakageGhadiri::set_arrays(int i) { npart_[i] = 0; }
+
+// After a restart the time is continued from the stored value, assuming the
+// timestep is not changed in between (LIGGGHTS restarts the clock at 0).
+double FixBreakageGhadiri::simTime() const {
+  if (!restarted_)
+    return update->get_cur_time();
+  return restartTime_ +
+         (static_cast<double>(update->ntimestep) - restartStep_) * update->dt;
+}
+
+double FixBreakageGhadiri::compute_vector(int n) {
+  const double v[7] = {nChip_,    nFrag_,    nInserted_,    finesMass_,
+                       nDeleted_, nBlocked_, maxProtrusion_};
+  return v[n];
+}
+
+// Global state: the counts and the contact-onset memory, so a restarted run
+// neither loses its tallies nor mistakes old contacts for new impacts.
+void FixBreakageGhadiri::write_restart(FILE *fp) {
+  std::vector<double> buf;
+  buf.push_back(nChip_);
+  buf.push_back(nFrag_);
+  buf.push_back(nInserted_);
+  buf.push_back(finesMass_);
+  buf.push_back(nDeleted_);
+  buf.push_back(maxProtrusion_);
+  buf.push_back(nBlocked_);
+  buf.push_back(simTime());
+  // serial only (see init), so the owned atoms are all atoms
+  size_t npairs = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    npairs += npart_[i];
+  buf.push_back(static_cast<double>(npairs));
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int q = 0; q < npart_[i]; ++q) {
+      buf.push_back(atom->tag[i]);
+      buf.push_back(part_[i][q]);
+    }
+  buf.push_back(static_cast<double>(impacts_.size()));
+  for (const auto &kv : impacts_) {
+    const Event &e = kv.second;
+    buf.push_back(e.tag);
+    buf.push_back(e.partner);
+    buf.push_back(e.vs);
+    buf.push_back(e.onsetStep);
+    buf.push_back(e.waitSince);
+    for (int k = 0; k < 3; ++k)
+      buf.push_back(e.n[k]);
+  }
+  if (comm->me == 0) {
+    const int size = static_cast<int>(buf.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  }
+}
+
+void FixBreakageGhadiri::restart(char *raw) {
+  const double *b = reinterpret_cast<const double *>(raw);
+  nChip_ = b[0];
+  nFrag_ = b[1];
+  nInserted_ = b[2];
+  finesMass_ = b[3];
+  nDeleted_ = b[4];
+  maxProtrusion_ = b[5];
+  nBlocked_ = b[6];
+  restartTime_ = b[7];
+  restartStep_ = static_cast<double>(update->ntimestep);
+  const long n = static_cast<long>(b[8]);
+  size_t k = 9;
+  // atoms exist already (read_restart precedes the fix definition)
+  for (int i = 0; i < atom->nlocal; ++i)
+    npart_[i] = 0;
+  for (long e = 0; e < n; ++e) {
+    const int t = static_cast<int>(b[k++]);
+    const int p = static_cast<int>(b[k++]);
+    const int i = atom->map(t);
+    if (i >= 0 && i < atom->nlocal)
+      addPartner(i, p);
+  }
+  contactsKnown_ = true;
+  const long ni = static_cast<long>(b[k++]);
+  impacts_.clear();
+  for (long e = 0; e < ni; ++e) {
+    Event ev;
+    ev.i = -1;
+    ev.tag = static_cast<int>(b[k++]);
+    ev.partner = static_cast<int>(b[k++]);
+    ev.vs = b[k++];
+    ev.onsetStep = b[k++];
+    ev.waitSince = b[k++];
+    for (int q = 0; q < 3; ++q)
+      ev.n[q] = b[k++];
+    impacts_[ev.tag] = ev;
+  }
+  restarted_ = true;
+  // Events logged after the restart step by the run that wrote the restart
+  // would be replayed; keep the log consistent by dropping them.
+  if (comm->me == 0) {
+    std::ifstream in(fileName_.c_str());
+    std::ostringstream keep;
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty())
+        continue;
+      if (line[0] == '#') {
+        keep << line << '\n';
+        continue;
+      }
+      std::istringstream ls(line);
+      long long step = 0;
+      ls >> step;
+      if (step <= update->ntimestep)
+        keep << line << '\n';
+    }
+    in.close();
+    FILE *out = fopen(fileName_.c_str(), "w");
+    if (out) {
+      fputs(keep.str().c_str(), out);
+      fclose(out);
+    }
+  }
+}

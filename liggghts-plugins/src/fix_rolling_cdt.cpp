@@ -1,0 +1,244 @@
+#include "fix_rolling_cdt.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "gf_laws.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using gfPlugins::argReal;
+using gfPlugins::fail;
+using gfPlugins::needValues;
+
+namespace {
+const char *kStyle = "rolling/cdt";
+}
+
+FixRollingCdt::FixRollingCdt(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), muR_(-1.0), kn_(-1.0), knWall_(-1.0),
+      knFromPair_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
+      list_(nullptr), usePairList_(false), knProp_(nullptr), reduced_(false) {
+  for (int i = 3; i < narg;) {
+    const char *k = arg[i];
+    if (strcmp(k, "mu_r") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "one value (length in m, >= 0)");
+      muR_ = argReal(error, kStyle, k, arg[i + 1]);
+      if (muR_ < 0.0)
+        fail(error, "Illegal fix rolling/cdt command: keyword 'mu_r' must be "
+                    ">= 0 (a length, m)");
+      i += 2;
+    } else if (strcmp(k, "kn") == 0) {
+      needValues(error, kStyle, narg, i, 1, k,
+                 "a value > 0 (N/m) or 'pair' (property/global kn)");
+      if (strcmp(arg[i + 1], "pair") == 0) {
+        knFromPair_ = true;
+      } else {
+        kn_ = argReal(error, kStyle, k, arg[i + 1]);
+        if (kn_ <= 0.0)
+          fail(error, "Illegal fix rolling/cdt command: keyword 'kn' must be "
+                      "> 0 or 'pair'");
+      }
+      i += 2;
+    } else if (strcmp(k, "kn_wall") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "one value > 0 (N/m)");
+      knWall_ = argReal(error, kStyle, k, arg[i + 1]);
+      if (knWall_ <= 0.0)
+        fail(error, "Illegal fix rolling/cdt command: keyword 'kn_wall' must "
+                    "be > 0");
+      i += 2;
+    } else if (strcmp(k, "wall") == 0) {
+      needValues(error, kStyle, narg, i, 7, k, "'plane px py pz nx ny nz'");
+      if (strcmp(arg[i + 1], "plane") != 0)
+        fail(error, std::string("Illegal fix rolling/cdt command: keyword "
+                                "'wall' got '") +
+                        arg[i + 1] + "'; allowed value is 'plane'");
+      double p[3], n[3];
+      for (int d = 0; d < 3; ++d) {
+        p[d] = argReal(error, kStyle, k, arg[i + 2 + d]);
+        n[d] = argReal(error, kStyle, k, arg[i + 5 + d]);
+      }
+      if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+        fail(error, "Illegal fix rolling/cdt command: keyword 'wall' needs a "
+                    "non-zero normal");
+      walls_->addPlane(p, n);
+      i += 8;
+    } else if (strcmp(k, "primitive_walls") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
+      walls_->setReadPrimitive(
+          gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]));
+      i += 2;
+    } else if (strcmp(k, "particles") == 0) {
+      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
+      particles_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);
+      i += 2;
+    } else {
+      fail(error, std::string("Illegal fix rolling/cdt command: unknown "
+                              "keyword '") +
+                      k +
+                      "'; allowed keywords are mu_r, kn, kn_wall, wall, "
+                      "primitive_walls, particles");
+    }
+  }
+  if (muR_ < 0.0)
+    fail(error, "Illegal fix rolling/cdt command: keyword 'mu_r' is missing");
+  if (kn_ < 0.0 && !knFromPair_)
+    fail(error, "Illegal fix rolling/cdt command: keyword 'kn' is missing "
+                "(a value in N/m or 'pair')");
+  if (knFromPair_ && knWall_ > 0.0)
+    fail(error, "Illegal fix rolling/cdt command: keywords 'kn pair' and "
+                "'kn_wall' contradict (pair stiffness is used for walls too)");
+  if (knWall_ < 0.0)
+    knWall_ = kn_;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 1;
+  stats_[0] = stats_[1] = statsAll_[0] = statsAll_[1] = 0.0;
+}
+
+FixRollingCdt::~FixRollingCdt() { delete walls_; }
+
+int FixRollingCdt::setmask() { return POST_FORCE; }
+
+void FixRollingCdt::init() {
+  if (!atom->rmass_flag || !atom->radius_flag || !atom->omega_flag ||
+      !atom->torque_flag)
+    error->all(FLERR, "Fix rolling/cdt needs atom_style sphere");
+  if (knFromPair_) {
+    const int nt = atom->ntypes;
+    knProp_ = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+        "kn", "property/global", "peratomtypepair", nt, nt, style, false));
+    if (!knProp_)
+      error->all(FLERR, "Fix rolling/cdt: 'kn pair' needs fix property/global "
+                        "kn peratomtypepair (pair style hooke/stiffness)");
+  }
+  walls_->init();
+  // With newton_pair off the pair style's half list holds every pair of an
+  // owned atom, so it can be shared at no extra build cost; otherwise a
+  // full list of our own is needed (torques on ghosts are not summed back).
+  usePairList_ = particles_ && force->pair && !force->newton_pair;
+  if (particles_ && !usePairList_) {
+    const int irequest = neighbor->request(this);
+    neighbor->requests[irequest]->pair = 0;
+    neighbor->requests[irequest]->fix = 1;
+    neighbor->requests[irequest]->half = 0;
+    neighbor->requests[irequest]->full = 1;
+  }
+}
+
+void FixRollingCdt::init_list(int, NeighList *ptr) { list_ = ptr; }
+
+void FixRollingCdt::setup(int vflag) { post_force(vflag); }
+
+double FixRollingCdt::knOf(int itype, int jtype) const {
+  if (knProp_)
+    return knProp_->compute_array(itype - 1, jtype - 1);
+  return kn_;
+}
+
+void FixRollingCdt::post_force(int) {
+  namespace L = gfPlugins::law;
+  double **x = atom->x;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  reduced_ = false;
+  stats_[0] = stats_[1] = 0.0;
+
+  // SPEC section 1: torque mu_r |f_cn| against the tangential part of the
+  // relative rotation; |f_cn| = k_n delta_n, the elastic normal force that
+  // LIGGGHTS' own cdt model also uses (damping excluded so that a resting
+  // contact carries exactly its weight).
+  auto apply = [&](int i, double wr[3], const double *n, double fcn,
+                   double iEff) {
+    const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
+    double wt[3] = {wr[0] - wn * n[0], wr[1] - wn * n[1], wr[2] - wn * n[2]};
+    const double wmag =
+        std::sqrt(wt[0] * wt[0] + wt[1] * wt[1] + wt[2] * wt[2]);
+    if (wmag <= 0.0)
+      return;
+    const double t = L::rollingTorque(muR_, fcn, wmag, iEff, dt);
+    for (int k = 0; k < 3; ++k)
+      torque[i][k] -= t * wt[k] / wmag;
+    stats_[0] += 1.0;
+    stats_[1] += t;
+  };
+
+  NeighList *nl = usePairList_ ? force->pair->list : list_;
+  if (particles_ && nl) {
+    for (int ii = 0; ii < nl->inum; ++ii) {
+      const int i = nl->ilist[ii];
+      if (!(mask[i] & groupbit))
+        continue;
+      const int *jlist = nl->firstneigh[i];
+      const double ii_ = 0.4 * rmass[i] * radius[i] * radius[i];
+      for (int jj = 0; jj < nl->numneigh[i]; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (!(mask[j] & groupbit))
+          continue;
+        double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double rsum = radius[i] + radius[j];
+        if (r2 >= rsum * rsum || r2 <= 0.0)
+          continue;
+        const double r = std::sqrt(r2);
+        const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+        const double fcn = knOf(type[i], type[j]) * (rsum - r);
+        const double ij_ = 0.4 * rmass[j] * radius[j] * radius[j];
+        double wr[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
+                        omega[i][2] - omega[j][2]};
+        apply(i, wr, n, fcn, ii_ * ij_ / (ii_ + ij_));
+        // a half list holds the pair once: the owner of j gets its side
+        // here (ghost j is handled by its own processor's list)
+        if (usePairList_ && j < nlocal) {
+          double wrj[3] = {-wr[0], -wr[1], -wr[2]};
+          const double nj[3] = {-n[0], -n[1], -n[2]};
+          apply(j, wrj, nj, fcn, ii_ * ij_ / (ii_ + ij_));
+        }
+      }
+    }
+  }
+
+  if (walls_->count() > 0) {
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit))
+        continue;
+      wc_.clear();
+      walls_->contacts(x[i], radius[i], 0.0, wc_);
+      const double iI = 0.4 * rmass[i] * radius[i] * radius[i];
+      for (const gfPlugins::WallContact &c : wc_) {
+        if (c.overlap <= 0.0)
+          continue;
+        const double kn = knProp_ ? knOf(type[i], type[i]) : knWall_;
+        double wr[3] = {omega[i][0], omega[i][1], omega[i][2]};
+        apply(i, wr, c.n, kn * c.overlap, iI);
+      }
+    }
+  }
+}
+
+double FixRollingCdt::compute_vector(int n) {
+  if (!reduced_) {
+    MPI_Allreduce(stats_, statsAll_, 2, MPI_DOUBLE, MPI_SUM, world);
+    reduced_ = true;
+  }
+  return statsAll_[n];
+}

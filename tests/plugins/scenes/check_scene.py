@@ -1,0 +1,613 @@
+#!/usr/bin/python3
+"""Runs the DEM-only validation scenes of the plugin styles through
+granularDEM and asserts numeric targets. Standard library only.
+
+usage: check_scene.py <check> --exe granularDEM --sdir scenes --work dir
+Each check prints its measured numbers and exits non-zero on failure.
+"""
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+
+ARGS = None
+FAILS = []
+
+
+def run(infile, out, **var):
+    """Runs one input; returns its screen output (LIGGGHTS prints errors
+    there). out is a sub-directory of the work dir for the scene's files."""
+    d = os.path.join(ARGS.work, out)
+    os.makedirs(d, exist_ok=True)
+    cmd = [ARGS.exe, '-in', infile if os.path.isabs(infile)
+           else os.path.join(ARGS.sdir, infile),
+           '-log', os.path.join(d, 'log.lammps'),
+           '-var', 'sdir', ARGS.sdir, '-var', 'out', d]
+    for k, v in var.items():
+        cmd += ['-var', k, str(v)]
+    p = subprocess.run(cmd, cwd=d, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True,
+                       encoding='utf-8', errors='replace')
+    with open(os.path.join(d, 'screen.txt'), 'w') as f:
+        f.write(p.stdout)
+    return p.stdout, p.returncode, d
+
+
+def must_run(infile, out, **var):
+    text, rc, d = run(infile, out, **var)
+    if rc != 0 or 'ERROR' in text:
+        print(text[-3000:])
+        raise SystemExit('scene %s (%s) failed to run' % (infile, var))
+    return text, d
+
+
+def check(cond, msg):
+    print(('PASS ' if cond else 'FAIL ') + msg)
+    if not cond:
+        FAILS.append(msg)
+
+
+def thermo(text):
+    """Rows of the last thermo block as lists of floats, plus header."""
+    lines = text.splitlines()
+    blocks = []
+    for i, l in enumerate(lines):
+        if l.split()[:1] == ['Step']:
+            hdr = l.split()
+            rows = []
+            for m in lines[i + 1:]:
+                t = m.split()
+                if len(t) != len(hdr):
+                    break
+                try:
+                    rows.append([float(x) for x in t])
+                except ValueError:
+                    break
+            blocks.append((hdr, rows))
+    return blocks
+
+
+def read_dump(path):
+    """{timestep: [columns...]} of a custom dump."""
+    frames = {}
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith('ITEM: TIMESTEP'):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            cols = lines[i + 8].split()[2:]
+            rows = [dict(zip(cols, map(float, lines[i + 9 + k].split())))
+                    for k in range(n)]
+            frames[step] = rows
+            i += 9 + n
+        else:
+            i += 1
+    return frames
+
+
+def events(path):
+    out = []
+    with open(path) as f:
+        for l in f:
+            if l.startswith('#') or not l.strip():
+                continue
+            t = l.split()
+            out.append(dict(step=int(t[0]), time=float(t[1]),
+                            onset=int(float(t[2])),
+                            x=[float(v) for v in t[3:6]], vs=float(t[6]),
+                            mech=int(t[7]), d0=float(t[8]),
+                            dm=float(t[9]), ds=float(t[10]),
+                            npieces=int(t[11]), drem=float(t[12]),
+                            fines=float(t[13]), partner=int(t[14]),
+                            protrusion=float(t[15]), tag=int(t[16]), raw=t))
+    return out
+
+
+# ---------------------------------------------------------------- electrostatics
+G = 9.81
+
+
+def expected_force(mode, lam, a):
+    m, r = a['mass'], a['radius']
+    x, y, z = a['x'], a['y'], a['z']
+    if mode == 'constant':
+        d = [1.0, -2.0, 2.0]
+        n = math.sqrt(sum(c * c for c in d))
+        return [lam * m * G * c / n for c in d]
+    if mode == 'twowalls':
+        lo, hi, dref = -0.02, 0.02, 0.01
+        d1, d2 = max(x - lo, r), max(hi - x, r)
+        # toward the nearer wall: +x pull of the hi wall minus the lo wall's
+        return [lam * m * G * dref * (1 / d2 - 1 / d1), 0.0, 0.0]
+    R, dref = 0.02, 0.01
+    rr = math.hypot(x, y)
+    if rr == 0.0:
+        return [0.0, 0.0, 0.0]
+    fr = lam * m * G * dref * (1 / max(R - rr, r) - 1 / max(R + rr, r))
+    return [fr * x / rr, fr * y / rr, 0.0]
+
+
+def c_elec_modes():
+    lam = 2.0
+    for mode in ('constant', 'twowalls', 'cylinder'):
+        _, d = must_run('elec_force.in', 'elec_' + mode, mode=mode,
+                        **{'lambda': lam})
+        frames = read_dump(os.path.join(d, 'force.dump'))
+        worst = 0.0
+        for a in frames[min(frames)]:
+            e = expected_force(mode, lam, a)
+            f = [a['fx'], a['fy'], a['fz']]
+            scale = lam * a['mass'] * G
+            err = max(abs(f[k] - e[k]) for k in range(3)) / scale
+            worst = max(worst, err)
+            on_axis = (mode == 'twowalls' and a['x'] == 0.0) or \
+                (mode == 'cylinder' and a['x'] == 0.0 and a['y'] == 0.0)
+            if on_axis:
+                check(max(abs(c) for c in f) == 0.0,
+                      '%s: force exactly zero on the symmetry axis/plane '
+                      '(id %d, |f| = %g)' % (mode, a['id'],
+                                             max(abs(c) for c in f)))
+        check(worst < 1e-12, '%s: max |f - analytic| / (Lambda m g) = %.2e '
+              '< 1e-12 over %d particles' % (mode, worst,
+                                             len(frames[min(frames)])))
+    c_elec_coulomb()
+
+
+def c_elec_coulomb():
+    _, d = must_run('elec_coulomb.in', 'coulomb')
+    rows = read_dump(os.path.join(d, 'force.dump'))[0]
+    q, rc, ke = 2e-9, 3e-3, 8.9875517923e9
+    worst, fmax = 0.0, 0.0
+    for a in rows:
+        e = [0.0, 0.0, 0.0]
+        for b in rows:
+            r = dist(a, b)
+            if b is a or r >= rc:
+                continue
+            for k, c in enumerate('xyz'):
+                e[k] += ke * q * q / r ** 2 * (a[c] - b[c]) / r
+        f = [a['fx'], a['fy'], a['fz']]
+        fmax = max(fmax, max(abs(c) for c in e))
+        worst = max(worst, max(abs(f[k] - e[k]) for k in range(3)))
+    check(fmax > 0 and worst < 1e-12 * fmax,
+          'Coulomb option: max |f - Q^2/(4 pi eps0 r^2) sum| = %.2e N '
+          '(largest force %.4e N, pair beyond cut-off ignored)' %
+          (worst, fmax))
+    _, d = must_run('elec_coulomb.in', 'coulomb_off', coul=0)
+    rows = read_dump(os.path.join(d, 'force.dump'))[0]
+    check(all(a['fx'] == 0 and a['fy'] == 0 and a['fz'] == 0 for a in rows),
+          'Coulomb option off: no force')
+
+
+def final_x(text):
+    m = re.search(r'FINAL_X (\S+)', text)
+    return float(m.group(1))
+
+
+def c_elec_lambda0():
+    a, _ = must_run('incline.in', 'lam0_fix', **{'lambda': 0.0, 'efix': 1})
+    b, _ = must_run('incline.in', 'lam0_nofix', **{'lambda': 0.0, 'efix': 0})
+    ta, tb = thermo(a)[-1][1], thermo(b)[-1][1]
+    check(ta == tb and final_x(a) == final_x(b),
+          'Lambda = 0: trajectory identical to no fix (%d thermo rows, '
+          'final x %.12g vs %.12g)' % (len(ta), final_x(a), final_x(b)))
+
+
+def c_elec_incline():
+    mu = 0.3
+    for theta in (30.0, 20.0):
+        th = math.radians(theta)
+        lam_c = math.cos(th) * (math.tan(th) / mu - 1.0)
+        res = {}
+        for f in (0.99, 1.01):
+            t, _ = must_run('incline.in', 'incl_%g_%g' % (theta, f),
+                            theta=theta, mu=mu, **{'lambda': lam_c * f})
+            res[f] = final_x(t)
+        check(res[0.99] > 2e-5 and res[1.01] < 1e-5,
+              'incline %g deg, mu %g: Lambda_c = %.5f; slides at 0.99 '
+              'Lambda_c (x = %.3e m > 2e-5), sticks at 1.01 Lambda_c '
+              '(x = %.3e m < 1e-5)' % (theta, mu, lam_c, res[0.99],
+                                        res[1.01]))
+
+
+# ---------------------------------------------------------------- rolling
+def c_roll_plane():
+    for plane in (0, 1):
+        roll_plane(plane)
+
+
+def roll_plane(plane):
+    mur, R = 5e-5, 1.4e-3
+    text, _ = must_run('roll_plane.in', 'roll_plane_%d' % plane, mur=mur,
+                       plane=plane)
+    print('floor %s' % ('given to the fix (wall plane)' if plane else
+                        'read from fix wall/gran primitive zplane'))
+    hdr, rows = thermo(text)[-1]
+    t = [r[1] for r in rows]
+    v = [r[2] for r in rows]
+    w = [r[3] for r in rows]
+    # rolling starts once the slip |v - w R| falls below 1 % of v (the
+    # undamped tangential spring keeps a small slip oscillation that
+    # averages out in the fit); fit v(t) while v > 10 % of that speed
+    i0 = next(i for i in range(len(t)) if v[i] > 0 and
+              abs(v[i] - w[i] * R) < 0.01 * v[i])
+    vr = v[i0]
+    roll = range(i0, len(t))
+    fit = [i for i in roll if v[i] > 0.1 * vr]
+    n = len(fit)
+    mt = sum(t[i] for i in fit) / n
+    mv = sum(v[i] for i in fit) / n
+    slope = sum((t[i] - mt) * (v[i] - mv) for i in fit) / \
+        sum((t[i] - mt) ** 2 for i in fit)
+    a_exp = 5 * mur * G / (7 * R)
+    err = abs(-slope - a_exp) / a_exp
+    check(err < 0.01, 'rolling on a plane: deceleration %.6f m/s^2 vs '
+          '5 mu_r g/(7R) = %.6f (rel. error %.2e < 1 %%, %d samples)' %
+          (-slope, a_exp, err, n))
+    t_stop = vr / a_exp + t[i0]
+    late = [i for i in range(len(t)) if t[i] > t_stop + 0.02]
+    vmax = max(abs(v[i]) for i in late)
+    wmax = max(abs(w[i]) for i in late)
+    x = [r[4] for r in rows]
+    drift = max(x[i] for i in late) - min(x[i] for i in late)
+    wmin = min(w[i] for i in range(i0, len(t)))
+    check(wmin > -1e-9 * w[i0], 'rolling on a plane: spin not reversed '
+          'beyond round-off once rolling (min w_y = %.1e 1/s, rolling start '
+          '%.1f 1/s)' % (wmin, w[i0]))
+    check(len(late) > 5 and vmax < 1e-9 and wmax < 1e-6 and drift < 1e-9,
+          'rolling on a plane: at rest after stopping (%d samples, '
+          'max |v| = %.1e m/s, max |w| = %.1e 1/s, drift %.1e m)' %
+          (len(late), vmax, wmax, drift))
+
+
+def c_roll_match():
+    a, _ = must_run('roll_groove.in', 'groove_builtin', builtin=1)
+    b, _ = must_run('roll_groove.in', 'groove_plugin', builtin=0)
+    ra, rb = thermo(a)[-1][1], thermo(b)[-1][1]
+    travel = max(r[2] for r in ra) - ra[0][2]
+    dx = max(abs(p[2] - q[2]) for p, q in zip(ra, rb))
+    # before the first reversal of the spin (where the plugin's clamp can
+    # act and LIGGGHTS' model cannot) the two must agree to round-off
+    first = next(i for i, r in enumerate(ra) if r[4] < 0)
+    dx0 = max(abs(p[2] - q[2]) for p, q in zip(ra[:first], rb[:first]))
+    check(travel > 1e-3 and dx < 0.01 * travel and dx0 < 1e-9 * travel,
+          'equal spheres: fix rolling/cdt mu_r vs built-in cdt '
+          'mu_r/r_eff: travel %.4e m, max |dx| %.2e m (< 1 %% of travel), '
+          'until first spin reversal (t = %.3f s) %.2e m' %
+          (travel, dx, ra[first][1], dx0))
+    xa, xb = ra[-1][2], rb[-1][2]
+    check(abs(xa - xb) < 0.01 * travel,
+          'equal spheres: rest position %.6e vs %.6e m' % (xa, xb))
+
+
+def write_tube_stl(path, R=0.025, H=0.045, n=48):
+    with open(path, 'w') as f:
+        f.write('solid tube\n')
+        for k in range(n):
+            a0, a1 = 2 * math.pi * k / n, 2 * math.pi * (k + 1) / n
+            p = [(R * math.cos(a0), R * math.sin(a0), 2e-4),
+                 (R * math.cos(a1), R * math.sin(a1), 2e-4),
+                 (R * math.cos(a1), R * math.sin(a1), H),
+                 (R * math.cos(a0), R * math.sin(a0), H)]
+            am = 0.5 * (a0 + a1)
+            for tri in ((p[0], p[1], p[2]), (p[0], p[2], p[3])):
+                f.write(' facet normal %g %g 0\n  outer loop\n' %
+                        (-math.cos(am), -math.sin(am)))
+                for v in tri:
+                    f.write('   vertex %.9g %.9g %.9g\n' % v)
+                f.write('  endloop\n endfacet\n')
+        f.write('endsolid tube\n')
+
+
+def heap_angle(rows, d=2.8e-3):
+    """Angle of repose: surface height h(r) = top of the highest sphere in
+    radial bins of width d; least-squares line through the bins whose h lies
+    between 20 % and 80 % of the peak; 0 for a single layer."""
+    bins = {}
+    for a in rows:
+        k = int(math.hypot(a['x'], a['y']) / d)
+        bins[k] = max(bins.get(k, 0.0), a['z'] + a['radius'])
+    hmax = max(bins.values())
+    pts = [((k + 0.5) * d, h) for k, h in bins.items()
+           if 0.2 * hmax <= h <= 0.8 * hmax]
+    if hmax < 1.5 * d or len(pts) < 3:
+        return 0.0, hmax
+    n = len(pts)
+    mr = sum(p[0] for p in pts) / n
+    mh = sum(p[1] for p in pts) / n
+    sl = sum((p[0] - mr) * (p[1] - mh) for p in pts) / \
+        sum((p[0] - mr) ** 2 for p in pts)
+    return math.degrees(math.atan(-sl)), hmax
+
+
+def c_roll_heap():
+    stl = os.path.join(ARGS.work, 'tube.stl')
+    write_tube_stl(stl)
+    murs = ('0', '5e-5', '2e-4')
+    procs = []
+    for m in murs:
+        d = os.path.join(ARGS.work, 'heap_' + m)
+        os.makedirs(d, exist_ok=True)
+        # an STL mesh with -screen none crashes LIGGGHTS: keep the screen
+        # and send it to a file
+        cmd = [ARGS.exe, '-in', os.path.join(ARGS.sdir, 'roll_heap.in'),
+               '-log', os.path.join(d, 'log.lammps'), '-var', 'sdir',
+               ARGS.sdir, '-var', 'out', d, '-var', 'stl', stl,
+               '-var', 'mur', m]
+        procs.append((m, d, subprocess.Popen(
+            cmd, cwd=d, stdout=open(os.path.join(d, 'screen.txt'), 'w'),
+            stderr=subprocess.STDOUT)))
+    ang = {}
+    for m, d, p in procs:
+        p.wait()
+        text = open(os.path.join(d, 'screen.txt'), errors='replace').read()
+        if p.returncode != 0 or 'ERROR' in text:
+            raise SystemExit('heap run mu_r = %s failed' % m)
+        f = read_dump(os.path.join(d, 'heap.dump'))
+        rows = f[max(f)]
+        a, h = heap_angle(rows)
+        ang[m] = a
+        print('heap mu_r = %s m: %d spheres left in the box, peak %.2f mm, '
+              'angle of repose %.1f deg' % (m, len(rows), h * 1e3, a))
+    check(ang['0'] < ang['5e-5'] < ang['2e-4'] and
+          ang['2e-4'] - ang['5e-5'] > 5.0,
+          'heap: angle of repose grows with mu_r (%.1f < %.1f < %.1f deg for '
+          'mu_r = 0, 5e-5, 2e-4 m)' % (ang['0'], ang['5e-5'], ang['2e-4']))
+
+
+# ---------------------------------------------------------------- breakage
+RHO, D0 = 1123.0, 2.8e-3
+
+
+def c_break_single():
+    for v in (3, 8, 15):
+        text, d = must_run('break_single.in', 'single_%d' % v, v=v)
+        ev = events(os.path.join(d, 'events.txt'))
+        frames = read_dump(os.path.join(d, 'single.dump'))
+        last = frames[max(frames)]
+        if v == 3:
+            check(len(ev) == 0 and len(last) == 1 and
+                  abs(last[0]['radius'] - D0 / 2) == 0.0,
+                  'impact at 3 m/s: no event, one particle of unchanged '
+                  'size (%d events, %d particles)' % (len(ev), len(last)))
+            continue
+        ok = len(ev) == 1
+        check(ok, 'impact at %d m/s: exactly one event (%d)' % (v, len(ev)))
+        if not ok:
+            continue
+        e = ev[0]
+        check(abs(e['vs'] - v) / v < 5e-3,
+              'impact at %d m/s: logged v_s = %.6f within 0.5 %% of the '
+              'impact speed (contact force acts over the onset step)' %
+              (v, e['vs']))
+        vs = e['vs']
+        sizes = sorted(2 * a['radius'] for a in last)
+        m_before = RHO * math.pi / 6 * D0 ** 3
+        m_after = sum(a['mass'] for a in last)
+        if v == 8:
+            ds = (2e-4 * RHO * vs ** 2 * D0 ** 4) ** (1 / 3)
+            dm = (D0 ** 3 - ds ** 3) ** (1 / 3)
+            check(e['mech'] == 1 and len(last) == 2 and
+                  abs(sizes[0] - ds) / ds < 1e-9 and
+                  abs(sizes[1] - dm) / dm < 1e-9,
+                  'impact at 8 m/s: one chip, d_s = %.6e m (eq. 13: %.6e), '
+                  'mother %.6e m (predicted %.6e)' % (sizes[0], ds, sizes[1],
+                                                      dm))
+        else:
+            ds = D0 * math.sqrt(2e-4 * RHO * vs ** 2 * D0)
+            n = int(math.floor((D0 / ds) ** 3))
+            drem = (D0 ** 3 - n * ds ** 3) ** (1 / 3)
+            nfrag = sum(1 for s in sizes if abs(s - ds) / ds < 1e-9)
+            nrem = sum(1 for s in sizes if abs(s - drem) / drem < 1e-7)
+            check(e['mech'] == 2 and nfrag == n and nrem == 1 and
+                  len(last) == n + 1,
+                  'impact at 15 m/s: fragmentation into %d fragments of '
+                  'd_s = %.6e m (eq. 14: %.6e) + remainder %.6e m' %
+                  (nfrag, sizes[-1], ds, drem))
+        check(abs(m_after - m_before) / m_before < 1e-14,
+              'impact at %d m/s: mass conserved, rel. error %.1e' %
+              (v, abs(m_after - m_before) / m_before))
+        overlap_check(frames, ev, 'impact at %d m/s' % v)
+
+
+def overlaps(rows, i):
+    """Largest overlap of atom rows[i] with any other atom and the floor."""
+    a = rows[i]
+    best = max(0.0, a['radius'] - a['z'])
+    for j, b in enumerate(rows):
+        if j == i:
+            continue
+        dd = math.sqrt((a['x'] - b['x']) ** 2 + (a['y'] - b['y']) ** 2 +
+                       (a['z'] - b['z']) ** 2)
+        best = max(best, a['radius'] + b['radius'] - dd)
+    return best
+
+
+def dist(a, b):
+    return math.sqrt((a['x'] - b['x']) ** 2 + (a['y'] - b['y']) ** 2 +
+                     (a['z'] - b['z']) ** 2)
+
+
+def overlap_check(frames, ev, label, overlap_max=0.01):
+    """Bound stated by fix breakage/ghadiri: at insertion no piece overlaps
+    anything (other particles, the floor, the other pieces) by more than
+    overlap_max times the smaller diameter of the pair. Positions do not
+    change between the insertion (pre_exchange) and the dump at the end of
+    that step, so the dump shows the inserted state exactly."""
+    worst = -1.0
+    nchecked = 0
+    bysteps = {}
+    for e in ev:
+        if e['mech'] > 0:
+            bysteps.setdefault(e['step'], []).append(e)
+    for s, evs in bysteps.items():
+        if s not in frames or s - 1 not in frames:
+            continue
+        before = set(int(a['id']) for a in frames[s - 1])
+        after = frames[s]
+        pieces = [k for k, a in enumerate(after)
+                  if int(a['id']) not in before or
+                  int(a['id']) in set(e['tag'] for e in evs)]
+        for p in pieces:
+            a = after[p]
+            worst = max(worst, (a['radius'] - a['z']) / (2 * a['radius']))
+            for q in range(len(after)):
+                if q == p:
+                    continue
+                b = after[q]
+                ov = a['radius'] + b['radius'] - dist(a, b)
+                worst = max(worst, ov / (2 * min(a['radius'], b['radius'])))
+        nchecked += len(evs)
+    nev = sum(1 for e in ev if e['mech'] > 0)
+    check(nchecked == nev and nev > 0 and worst <= overlap_max * (1 + 1e-9),
+          '%s: %d events checked; max overlap at insertion / smaller '
+          'diameter = %.4f (bound %.3g)' % (label, nchecked, worst,
+                                            overlap_max))
+
+
+def last_thermo_row(text):
+    hdr, rows = thermo(text)[-1]
+    return dict(zip(hdr, rows[-1])), dict(zip(hdr, rows[0]))
+
+
+def c_break_mass():
+    text, d = must_run('break_many.in', 'many')
+    last, first = last_thermo_row(text)
+    m0 = first['mtot']
+    m1 = last['mtot']
+    fines = last['brk[4]']
+    rel = abs(m0 - (m1 + fines)) / m0
+    ev = events(os.path.join(d, 'events.txt'))
+    chips = sum(1 for e in ev if e['mech'] == 1)
+    frags = sum(1 for e in ev if e['mech'] == 2)
+    check(first['Atoms'] == 1000 and chips > 50 and frags > 50 and
+          fines > 0 and rel < 1e-12,
+          '1000 particles: %d -> %d particles, %d chipping + %d '
+          'fragmentation events, fines %.4e kg; |m_before - (m_after + '
+          'fines)| / m_before = %.2e < 1e-12' % (first['Atoms'],
+                                                 last['Atoms'], chips, frags,
+                                                 fines, rel))
+    check(chips == last['brk[1]'] and frags == last['brk[2]'] and
+          abs(sum(e['fines'] for e in ev) - fines) <= 1e-12 * m0,
+          '1000 particles: event log agrees with thermo counts (%d, %d) and '
+          'fines' % (last['brk[1]'], last['brk[2]']))
+
+
+def c_break_overlap():
+    text, d = must_run('break_cluster.in', 'cluster')
+    frames = read_dump(os.path.join(d, 'cluster.dump'))
+    ev = events(os.path.join(d, 'events.txt'))
+    check(len(ev) >= 5, 'cluster: %d events' % len(ev))
+    overlap_check(frames, ev, 'cluster of 16 close particles')
+
+
+def c_break_restart():
+    t0, d0 = must_run('break_restart.in', 'restart_full', phase=0)
+    t1, d1 = must_run('break_restart.in', 'restart_split', phase=1)
+    t2, d1 = must_run('break_restart.in', 'restart_split', phase=2)
+    e0 = events(os.path.join(d0, 'events.txt'))
+    e1 = events(os.path.join(d1, 'events.txt'))
+    same = len(e0) == len(e1) and len(e0) == 3
+    worst = 0.0
+    if same:
+        for a, b in zip(e0, e1):
+            same = same and a['step'] == b['step'] and a['mech'] == b['mech'] \
+                and a['npieces'] == b['npieces'] and a['onset'] == b['onset']
+            for k in ('time', 'vs', 'd0', 'dm', 'ds', 'drem'):
+                worst = max(worst, abs(a[k] - b[k]) / max(abs(a[k]), 1e-30))
+    check(same and worst < 1e-9,
+          'restart: event log of the split run equals the continuous run '
+          '(%d vs %d events, max rel. diff %.1e; the events the first '
+          'part logged after its restart point were dropped)' %
+          (len(e0), len(e1), worst))
+    l0, _ = last_thermo_row(t0)
+    l2, _ = last_thermo_row(t2)
+    check(all(l0[k] == l2[k] for k in ('Atoms', 'brk[1]', 'brk[2]',
+                                        'brk[3]')) and
+          abs(l0['mtot'] - l2['mtot']) <= 1e-14 * l0['mtot'],
+          'restart: final counts equal (%d atoms, %d chips, %d frags, %d '
+          'pieces) and mass equal' % (l2['Atoms'], l2['brk[1]'],
+                                      l2['brk[2]'], l2['brk[3]']))
+    s0 = sorted(a['radius'] for a in read_dump(
+        os.path.join(d0, 'final.dump'))[max(read_dump(os.path.join(
+            d0, 'final.dump')))])
+    s1 = sorted(a['radius'] for a in read_dump(
+        os.path.join(d1, 'final.dump'))[max(read_dump(os.path.join(
+            d1, 'final.dump')))])
+    check(len(s0) == len(s1) and all(abs(a - b) <= 1e-12 * a
+                                     for a, b in zip(s0, s1)),
+          'restart: final size lists equal (%d particles)' % len(s1))
+
+
+# ---------------------------------------------------------------- bad input
+BAD = [
+    ('wall/electrostatic', 'mode constant direction 0 0 -1', "'lambda'"),
+    ('wall/electrostatic', 'lambda -1 mode constant direction 0 0 -1',
+     "'lambda'"),
+    ('wall/electrostatic', 'lambda 1 mode sphere', "'mode'"),
+    ('wall/electrostatic', 'lambda 1 direction 0 0 1', "'mode'"),
+    ('wall/electrostatic', 'lambda 1 mode constant', "'direction'"),
+    ('wall/electrostatic', 'lambda 1 mode twowalls axis x lo 0.01 hi -0.01',
+     "'lo'"),
+    ('wall/electrostatic', 'lambda 1 mode twowalls axis x lo -0.01',
+     "'hi'"),
+    ('wall/electrostatic',
+     'lambda 1 mode constant direction 0 0 1 radius 0.01', "radius"),
+    ('wall/electrostatic', 'lambda 1 mode cylinder point 0 0 0 axis 0 0 1',
+     "'radius'"),
+    ('wall/electrostatic',
+     'lambda 1 mode constant direction 0 0 1 coulomb yes', "'charge'"),
+    ('wall/electrostatic',
+     'lambda 1 mode constant direction 0 0 1 charge 1e-9', "'coulomb yes'"),
+    ('wall/electrostatic', 'lambda 1 mode constant direction 0 0 1 foo 1',
+     "'foo'"),
+    ('rolling/cdt', 'kn 5000', "'mu_r'"),
+    ('rolling/cdt', 'mu_r -1e-5 kn 5000', "'mu_r'"),
+    ('rolling/cdt', 'mu_r 5e-5', "'kn'"),
+    ('rolling/cdt', 'mu_r 5e-5 kn pair kn_wall 1000', "'kn_wall'"),
+    ('rolling/cdt', 'mu_r 5e-5 kn 5000 wall box 0 0 0 0 0 1 ', "'wall'"),
+    ('breakage/ghadiri', 'v_chip 13 v_frag 4', "'v_frag'"),
+    ('breakage/ghadiri', 'coeff -2e-4', "'coeff'"),
+    ('breakage/ghadiri', 'd_cut -1', "'d_cut'"),
+    ('breakage/ghadiri', 'v_chip abc', "'v_chip'"),
+    ('breakage/ghadiri', 'particles maybe', "'particles'"),
+]
+
+
+def c_bad_input():
+    base = open(os.path.join(ARGS.sdir, 'bad_base.in')).read()
+    for k, (style, args, word) in enumerate(BAD):
+        path = os.path.join(ARGS.work, 'bad_%02d.in' % k)
+        with open(path, 'w') as f:
+            f.write(base + '\nfix x all %s %s\nrun 1\n' % (style, args))
+        text, rc, _ = run(path, 'bad_%02d' % k)
+        err = [l for l in text.splitlines() if l.startswith('ERROR')]
+        check(len(err) == 1 and word in err[0],
+              'bad input "fix %s %s": error names %s: %s' %
+              (style, args, word, err[0] if err else 'NO ERROR'))
+
+
+def main():
+    global ARGS
+    ap = argparse.ArgumentParser()
+    ap.add_argument('check')
+    ap.add_argument('--exe', required=True)
+    ap.add_argument('--sdir', required=True)
+    ap.add_argument('--work', required=True)
+    ARGS = ap.parse_args()
+    ARGS.sdir = os.path.abspath(ARGS.sdir)
+    ARGS.work = os.path.abspath(os.path.join(ARGS.work, ARGS.check))
+    os.makedirs(ARGS.work, exist_ok=True)
+    globals()['c_' + ARGS.check]()
+    if FAILS:
+        print('%d check(s) failed' % len(FAILS))
+        sys.exit(1)
+    print('all checks passed')
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,185 @@
+// Unit tests of the plugin formulas (gf_laws.h, gf_placement.h); the
+// reference numbers were computed by hand from SPEC eqs. 12-14.
+#include "gf_laws.h"
+#include "gf_placement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace L = gfPlugins::law;
+
+namespace {
+const double kD0 = 2.8e-3, kRho = 1123.0, kG = 9.81;
+const double kM = 1123.0 * L::kPi / 6.0 * 2.8e-3 * 2.8e-3 * 2.8e-3;
+} // namespace
+
+TEST(WallElectrostatic, ConstantMagnitudeIsLambdaMg) {
+  EXPECT_DOUBLE_EQ(L::wallForceMagnitude(2.5, 1e-5, 9.81), 2.5 * 1e-5 * 9.81);
+  EXPECT_EQ(L::wallForceMagnitude(0.0, kM, kG), 0.0);
+}
+
+TEST(WallElectrostatic, TwoWallsReferenceValue) {
+  // walls at 0 and 0.04, particle at 0.005: d1 = 0.005, d2 = 0.035,
+  // d_ref = 0.01, Lambda = 2: 2 m g 0.01 (1/0.005 - 1/0.035) toward x = 0
+  const double f =
+      L::twoWallsAxialForce(2.0, kM, kG, 0.01, 0.0, 0.04, 0.005, 1.4e-3);
+  EXPECT_NEAR(f, -4.341448780519755e-4, 1e-15);
+}
+
+TEST(WallElectrostatic, TwoWallsSymmetry) {
+  EXPECT_EQ(L::twoWallsAxialForce(1.0, kM, kG, 0.01, -0.02, 0.02, 0.0, 1.4e-3),
+            0.0);
+  for (double s : {0.001, 0.007, 0.015, 0.0199}) {
+    const double fp =
+        L::twoWallsAxialForce(1.0, kM, kG, 0.01, -0.02, 0.02, s, 1.4e-3);
+    const double fm =
+        L::twoWallsAxialForce(1.0, kM, kG, 0.01, -0.02, 0.02, -s, 1.4e-3);
+    EXPECT_GT(fp, 0.0) << "pulls toward the nearer (hi) wall";
+    EXPECT_DOUBLE_EQ(fp, -fm);
+  }
+}
+
+TEST(WallElectrostatic, DistancesClippedAtRadius) {
+  const double at = L::lineChargeNet(1.0, kM, kG, 0.01, 1.4e-3, 0.03, 1.4e-3);
+  const double inside =
+      L::lineChargeNet(1.0, kM, kG, 0.01, 0.2e-3, 0.03, 1.4e-3);
+  EXPECT_DOUBLE_EQ(at, inside);
+  EXPECT_TRUE(std::isfinite(
+      L::lineChargeNet(1.0, kM, kG, 0.01, -1.0e-3, 0.03, 1.4e-3)));
+}
+
+TEST(WallElectrostatic, CylinderZeroOnAxisAndOutward) {
+  EXPECT_EQ(L::cylinderRadialForce(3.0, kM, kG, 0.01, 0.02, 0.0, 1.4e-3), 0.0);
+  double prev = 0.0;
+  for (double r : {0.002, 0.008, 0.014, 0.018}) {
+    const double f = L::cylinderRadialForce(3.0, kM, kG, 0.01, 0.02, r, 1.4e-3);
+    EXPECT_GT(f, prev) << "grows toward the wall";
+    prev = f;
+  }
+  // d1 = R - r, d2 = R + r
+  EXPECT_NEAR(L::cylinderRadialForce(1.0, 1.0, 1.0, 1.0, 2.0, 1.0, 0.1),
+              1.0 - 1.0 / 3.0, 1e-15);
+}
+
+TEST(WallElectrostatic, CoulombReference) {
+  // 1 nC pair at 1 mm: 8.9875517923e9 * 1e-18 / 1e-6 N
+  EXPECT_NEAR(L::coulombForce(1e-9, 1e-9, 1e-3), 8.9875517923e-3, 1e-15);
+}
+
+TEST(RollingFriction, TorqueIsMuRTimesNormalForce) {
+  EXPECT_DOUBLE_EQ(L::rollingTorque(5e-5, 1.2e-4, 10.0, 1e-11, 1e-5),
+                   5e-5 * 1.2e-4);
+  EXPECT_DOUBLE_EQ(L::rollingTorque(5e-5, -1.2e-4, 10.0, 1e-11, 1e-5),
+                   5e-5 * 1.2e-4);
+}
+
+TEST(RollingFriction, ClampNeverReversesWithinAStep) {
+  const double I = 1e-11, dt = 1e-5, T0 = 5e-5 * 1.2e-4;
+  for (double w : {1e-6, 1e-3, 1e-2, 1.0, 100.0}) {
+    const double t = L::rollingTorque(5e-5, 1.2e-4, w, I, dt);
+    EXPECT_LE(t, T0);
+    EXPECT_GE(w - t * dt / I, -1e-15 * w) << "w = " << w;
+  }
+  EXPECT_EQ(L::rollingTorque(5e-5, 1.2e-4, 0.0, I, dt), 0.0);
+}
+
+TEST(RollingFriction, SphereDeceleration) {
+  EXPECT_NEAR(L::rollingDeceleration(5e-5, 9.81, 1.4e-3), 0.25025510204081636,
+              1e-15);
+}
+
+TEST(Ghadiri, Thresholds) {
+  L::GhadiriParams p;
+  EXPECT_EQ(L::breakMode(p, 3.999), L::NO_BREAK);
+  EXPECT_EQ(L::breakMode(p, 4.0), L::CHIPPING);
+  EXPECT_EQ(L::breakMode(p, 12.999), L::CHIPPING);
+  EXPECT_EQ(L::breakMode(p, 13.0), L::FRAGMENTATION);
+  p.vChip = 2.0;
+  p.vFrag = 6.0;
+  EXPECT_EQ(L::breakMode(p, 3.0), L::CHIPPING);
+  EXPECT_EQ(L::breakMode(p, 7.0), L::FRAGMENTATION);
+}
+
+TEST(Ghadiri, ChipReference) {
+  L::GhadiriParams p;
+  // (2e-4 * 1123 * 8^2 * 0.0028^4)^(1/3)
+  EXPECT_NEAR(L::chipDiameter(p, kRho, 8.0, kD0), 9.595640094292816e-4, 1e-15);
+}
+
+TEST(Ghadiri, FragmentSatisfiesEq14) {
+  L::GhadiriParams p;
+  EXPECT_NEAR(L::fragmentDiameter(p, kRho, 15.0, kD0), 1.0532541573618401e-3,
+              1e-15);
+  for (double v : {13.0, 17.0, 25.0}) {
+    const double ds = L::fragmentDiameter(p, kRho, v, kD0);
+    EXPECT_NEAR(2.0 * std::log(ds / kD0), std::log(2e-4 * kRho * v * v * kD0),
+                1e-12);
+  }
+}
+
+TEST(Ghadiri, VolumeBookkeepingCloses) {
+  L::GhadiriParams p;
+  const double v0 = L::sphereVolume(kD0);
+  for (double v = 0.5; v < 60.0; v += 0.37) {
+    const L::BreakResult r = L::ghadiriBreak(p, kRho, v, kD0);
+    double vol = r.vFines;
+    if (r.mode == L::CHIPPING) {
+      vol += L::sphereVolume(r.dMother) + r.nPieces * L::sphereVolume(r.dSmall);
+    } else if (r.mode == L::FRAGMENTATION) {
+      vol +=
+          r.nPieces * L::sphereVolume(r.dSmall) + L::sphereVolume(r.dRemainder);
+    } else {
+      vol = v0;
+    }
+    EXPECT_NEAR(vol, v0, 1e-13 * v0) << "v = " << v;
+  }
+}
+
+TEST(Ghadiri, FinesAndLimits) {
+  L::GhadiriParams p;
+  // a small mother: its chip is below the 0.1 mm cut and leaves as fines
+  const L::BreakResult c = L::ghadiriBreak(p, kRho, 5.0, 0.3e-3);
+  EXPECT_EQ(c.mode, L::CHIPPING);
+  EXPECT_LT(c.dSmall, p.dCut);
+  EXPECT_EQ(c.nPieces, 0);
+  EXPECT_NEAR(c.vFines, L::sphereVolume(c.dSmall), 1e-30);
+  // fragments below the cut: everything is fines
+  const L::BreakResult f = L::ghadiriBreak(p, kRho, 14.0, 0.25e-3);
+  EXPECT_EQ(f.mode, L::FRAGMENTATION);
+  EXPECT_EQ(f.nPieces, 0);
+  EXPECT_DOUBLE_EQ(f.vFines, L::sphereVolume(0.25e-3));
+  // eq. 14 outside its range (d_s >= d0) breaks nothing
+  EXPECT_EQ(L::ghadiriBreak(p, kRho, 45.0, kD0).mode, L::NO_BREAK);
+}
+
+TEST(Placement, NoMutualOverlapAndBoundHolds) {
+  L::GhadiriParams p;
+  const double n[3] = {0.0, 0.6, 0.8};
+  const double R = 0.5 * kD0;
+  for (double v : {5.0, 8.0, 12.0, 13.0, 15.0, 20.0, 30.0}) {
+    const L::BreakResult r = L::ghadiriBreak(p, kRho, v, kD0);
+    std::vector<L::Piece> pcs;
+    const double prot = L::layoutPieces(r, kD0, n, pcs);
+    ASSERT_FALSE(pcs.empty());
+    EXPECT_GE(prot, 0.0);
+    const double renc = R + prot;
+    for (size_t a = 0; a < pcs.size(); ++a) {
+      // inside the enclosing sphere centred at c + prot n
+      double dc = 0.0, h = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        dc += std::pow(pcs[a].x[k] - prot * n[k], 2);
+        h += pcs[a].x[k] * n[k];
+      }
+      EXPECT_LE(std::sqrt(dc) + 0.5 * pcs[a].d, renc * (1 + 1e-12));
+      // toward the impact partner nothing passes the mother's old surface
+      EXPECT_GE(h - 0.5 * pcs[a].d, -R * (1 + 1e-12));
+      for (size_t b = a + 1; b < pcs.size(); ++b) {
+        double d2 = 0.0;
+        for (int k = 0; k < 3; ++k)
+          d2 += std::pow(pcs[a].x[k] - pcs[b].x[k], 2);
+        EXPECT_GT(std::sqrt(d2), 0.5 * (pcs[a].d + pcs[b].d)) << "v = " << v;
+      }
+    }
+  }
+}

@@ -1,0 +1,209 @@
+"""Per-case post-processing steps (shared by the command-line scripts).
+
+Each step reads a case directory and writes its outputs into ``outdir``
+(default ``<case>/results``) and returns a summary dict."""
+
+import json
+import math
+import os
+
+import numpy as np
+
+from . import caseio, plots, profiles, regime, stats
+
+
+def _json_default(o):
+    if isinstance(o, (np.floating,)):
+        return float(o)
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(repr(o))
+
+
+def write_json(path, obj):
+    def clean(v):
+        if isinstance(v, dict):
+            return {k: clean(x) for k, x in v.items()}
+        if isinstance(v, (list, tuple)):
+            return [clean(x) for x in v]
+        if isinstance(v, (float, np.floating)) and not math.isfinite(float(v)):
+            return None
+        return v
+
+    with open(path, "w") as fh:
+        json.dump(clean(obj), fh, indent=2, default=_json_default)
+
+
+class Case(object):
+    """A case directory with its parameters, geometry and frames (lazy)."""
+
+    def __init__(self, path, dt=None, params_override=None, stride=1):
+        self.path = os.path.abspath(path)
+        self.params = caseio.read_case_parameters(self.path)
+        if params_override:
+            self.params.update(params_override)
+        self.dt = caseio.read_dt(self.path, dt)
+        self.stride = stride
+        self._frames = None
+        self.geom = caseio.Geometry(self.params)
+
+    @property
+    def frames(self):
+        if self._frames is None:
+            self._frames = caseio.load_frames(self.path, self.dt, stride=self.stride)
+            if not self._frames:
+                raise FileNotFoundError("no dumps in %s/DEM/post" % self.path)
+            self.geom.set_box(self._frames[0].box)
+        return self._frames
+
+    def frames_after(self, t0, max_frames=None):
+        fr = [f for f in self.frames if f.time >= t0 - 1e-12]
+        if max_frames and len(fr) > max_frames:
+            idx = np.unique(np.linspace(0, len(fr) - 1, max_frames).astype(int))
+            fr = [fr[i] for i in idx]
+        return fr
+
+    def outdir(self, outdir=None):
+        d = outdir or os.path.join(self.path, "results")
+        os.makedirs(d, exist_ok=True)
+        return d
+
+
+def flow_rate_step(case, outdir=None, ugas=None, method="mser", n_batches=20,
+                   t_start=None):
+    """Solid flow rate versus time, steady state and its standard error.
+    Writes flow_rate.csv, flow_rate.png, steady_state.json."""
+    out = case.outdir(outdir)
+    if ugas is None:
+        ugas = float(case.params.get("Ugas", float("nan")))
+    ser = profiles.flow_rate_series(case.frames, case.geom, ugas)
+    t0 = float(case.params.get("settleTime", 0.0)) if t_start is None else t_start
+    st = stats.steady_state(ser["time"], ser["Q"], t_start=t0, method=method,
+                            n_batches=n_batches)
+    if st.get("index") is not None:
+        qs = ser["Qstar"][st["index"]:]
+        if np.all(np.isfinite(qs)):
+            m, se, _ = stats.batch_means_se(qs, n_batches)
+            st["mean_star"], st["se_star"] = m, se
+        else:
+            st["mean_star"], st["se_star"] = float("nan"), float("nan")
+    st["units"] = "kg/s"
+    st["definition"] = "Q = sum_i m_i v_axial,i / L; Q* = Q / (sum_i m_i Ugas / L)"
+    plots.write_csv(os.path.join(out, "flow_rate.csv"),
+                    ["time", "Q", "Qstar", "Qref", "vmean", "Ugas"],
+                    zip(ser["time"], ser["Q"], ser["Qstar"], ser["Qref"], ser["vmean"],
+                        ser["Ugas"]),
+                    header_comment="solid mass flow rate Q (kg/s) through a cross-section, "
+                    "Q* = Q / Qref, Qref = sum m Ugas / L (kg/s), vmean mass-mean axial "
+                    "velocity (m/s), Ugas gas inlet velocity (m/s)")
+    plots.plot_flow_rate(ser, st, os.path.join(out, "flow_rate.png"),
+                         title="%s: solid flow rate" % os.path.basename(case.path))
+    write_json(os.path.join(out, "steady_state.json"), st)
+    return ser, st
+
+
+def concentration_step(case, outdir=None, t_start=None, n_strips=20, split=True):
+    out = case.outdir(outdir)
+    frames = case.frames
+    t0 = t_start if t_start is not None else float(case.params.get("settleTime", 0.0))
+    sel = case.frames_after(t0) or frames[-1:]
+    prof = profiles.concentration_profile(sel, case.geom, n_strips, split)
+    ugas = float(case.params.get("Ugas", float("nan")))
+    plots.write_csv(os.path.join(out, "concentration_profile.csv"),
+                    ["x", "xi", "phi", "phi_std", "phi_se", "phi_norm", "alpha", "vaxial",
+                     "vaxial_over_Ugas"],
+                    zip(prof["centre"], prof["xi"], prof["phi"], prof["phi_std"],
+                        prof["phi_se"], prof["phi_norm"], prof["alpha"], prof["vaxial"],
+                        prof["vaxial"] / ugas),
+                    header_comment="solid volume fraction in %d strips parallel to the axis "
+                    "(strip volume L*W/n*d), time-averaged over %d frames, t = %g..%g s; "
+                    "x from the wall at the lower %s coordinate; phi_norm = phi/mean(phi); "
+                    "alpha = phi/0.64; vaxial mass-weighted axial velocity (m/s), "
+                    "vaxial_over_Ugas = vaxial / Ugas"
+                    % (n_strips, prof["n_frames"], prof["t_first"], prof["t_last"],
+                       "xyz"[case.geom.trans]))
+    plots.plot_concentration(prof, os.path.join(out, "concentration_profile.png"))
+    return prof
+
+
+def pressure_step(case, outdir=None, t_start=None, rho=1.205, kinematic=True, field="p",
+                  n_bins=None):
+    out = case.outdir(outdir)
+    try:
+        case.frames  # sets the geometry from the dump box if there are dumps
+    except FileNotFoundError:
+        pass
+    pr = profiles.pressure_along_pipe(case.path, case.geom, field=field, rho=rho,
+                                      kinematic=kinematic, tmin=t_start, n_bins=n_bins)
+    cols = ["x", "p_mean"] + ["p_t%g" % t for t in pr["times"]]
+    rows = [[x, pm] + list(pr["p"][:, k]) for k, (x, pm) in enumerate(zip(pr["x"], pr["p_mean"]))]
+    plots.write_csv(os.path.join(out, "pressure_along_pipe.csv"), cols, rows,
+                    header_comment="cross-section mean pressure (Pa) versus axial position "
+                    "(m); p_mean averaged over times %s" % ", ".join(
+                        "%g" % t for t in pr["averaged_times"]))
+    plots.plot_pressure(pr, os.path.join(out, "pressure_along_pipe.png"))
+    return pr
+
+
+def regime_step(case, outdir=None, t_start=None, max_frames=100, contact_factor=1.05,
+                n_axial=20):
+    out = case.outdir(outdir)
+    t0 = t_start if t_start is not None else float(case.params.get("settleTime", 0.0))
+    sel = case.frames_after(t0, max_frames) or case.frames[-1:]
+    res = regime.classify(sel, case.geom, n_axial=n_axial, contact_factor=contact_factor)
+    res["t_start"] = t0
+    write_json(os.path.join(out, "regime.json"), res)
+    return res
+
+
+def format_regime(res):
+    lines = ["regime: %s (%s, %s; %d frames)" % (res["regime"], res["orientation"],
+                                                 res["rule"], res["n_frames"])]
+    lines.append("  label shares: " + ", ".join("%s %.2f" % kv for kv in
+                                                res["label_shares"].items()))
+    lines.append("  averaged-metrics label: %s" % res["averaged_metrics_label"])
+    for k, v in res["averaged_metrics"].items():
+        lines.append("  %-20s %12.5g  (std %.3g)" % (k, v, res["metrics_std"][k]))
+    return "\n".join(lines)
+
+
+def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
+                kinematic=True, n_strips=20, method="mser", max_frames=100, log=print):
+    """All per-case outputs; returns the summary written to summary.json."""
+    case = Case(case_path, dt=dt)
+    out = case.outdir(outdir)
+    summary = {"case": case.path, "parameters": case.params}
+    ser, st = flow_rate_step(case, out, method=method)
+    t_dev = st["t_steady"] if math.isfinite(st.get("t_steady", float("nan"))) else \
+        float(case.params.get("settleTime", 0.0))
+    summary["steady_state"] = {k: st.get(k) for k in ("t_steady", "mean", "se", "mean_star",
+                                                      "se_star", "ok", "warning", "n")}
+    log("flow rate: steady from t = %.4g s, Q = %.5g +/- %.2g kg/s (Q* = %.4g +/- %.2g) %s"
+        % (st["t_steady"], st["mean"], st["se"], st.get("mean_star", float("nan")),
+           st.get("se_star", float("nan")), st["warning"]))
+    prof = concentration_step(case, out, t_start=t_dev, n_strips=n_strips)
+    summary["concentration"] = {"n_frames": prof["n_frames"], "t_from": prof["t_first"],
+                                "phi_mean": float(np.mean(prof["phi"]))}
+    log("concentration profile: %d frames from t = %.4g s" % (prof["n_frames"], prof["t_first"]))
+    try:
+        pr = pressure_step(case, out, t_start=t_dev, rho=rho, kinematic=kinematic)
+        dp = float(pr["p_mean"][0] - pr["p_mean"][-1])
+        summary["pressure"] = {"times": len(pr["times"]), "dp_inlet_outlet": dp}
+        log("pressure: %d time directories, mean drop %.4g Pa" % (len(pr["times"]), dp))
+    except (FileNotFoundError, ValueError) as e:
+        summary["pressure"] = {"skipped": str(e)}
+        log("pressure: skipped (%s)" % e)
+    res = regime_step(case, out, t_start=t_dev, max_frames=max_frames)
+    summary["regime"] = res["regime"]
+    summary["regime_metrics"] = res["averaged_metrics"]
+    log(format_regime(res))
+    if render:
+        import subprocess
+        here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        rc = subprocess.call(["bash", os.path.join(here, "render.sh"), case.path,
+                              os.path.join(out, "snapshots")])
+        summary["render"] = "ok" if rc == 0 else "failed (rc %d)" % rc
+    write_json(os.path.join(out, "summary.json"), summary)
+    return summary

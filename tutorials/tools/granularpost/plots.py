@@ -1,0 +1,252 @@
+"""Plots and tables (matplotlib, Agg backend) and small CSV helpers."""
+
+import csv
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+REGIME_STYLE = {
+    "dispersed": ("o", "tab:blue"),
+    "plug": ("s", "tab:red"),
+    "transition": ("^", "tab:orange"),
+    "homogeneous": ("o", "tab:blue"),
+    "stratified": ("v", "tab:green"),
+    "moving dunes": ("D", "tab:purple"),
+    "slug": ("s", "tab:red"),
+    "failed": ("x", "black"),
+    "unknown": ("x", "gray"),
+}
+
+
+# --------------------------------------------------------------------------
+# CSV helpers
+# --------------------------------------------------------------------------
+def write_csv(path, columns, rows, header_comment=None):
+    """columns: list of names; rows: iterable of sequences or dicts."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as fh:
+        if header_comment:
+            for line in header_comment.strip().split("\n"):
+                fh.write("# %s\n" % line)
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for r in rows:
+            if isinstance(r, dict):
+                r = [r.get(c, "") for c in columns]
+            w.writerow([_fmt(v) for v in r])
+
+
+def _fmt(v):
+    if isinstance(v, (float, np.floating)):
+        return "%.8g" % v
+    if isinstance(v, (np.integer,)):
+        return str(int(v))
+    return v
+
+
+def read_csv(path):
+    """Rows of a CSV (lines starting with # skipped) as dicts with numbers
+    converted where possible."""
+    with open(path, newline="") as fh:
+        lines = [l for l in fh if not l.startswith("#")]
+    rows = []
+    for r in csv.DictReader(lines):
+        out = {}
+        for k, v in r.items():
+            if k is None:
+                continue
+            try:
+                out[k] = float(v)
+            except (TypeError, ValueError):
+                out[k] = v
+        rows.append(out)
+    return rows
+
+
+# --------------------------------------------------------------------------
+# per-case plots
+# --------------------------------------------------------------------------
+def plot_concentration(prof, path, title=""):
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.errorbar(prof["xi"], prof["phi"], yerr=prof["phi_se"], fmt="o-", ms=3, capsize=2)
+    ax.set_xlabel("position across the pipe  x / W")
+    ax.set_ylabel("solid volume fraction")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(bottom=0)
+    ax2 = ax.twinx()
+    ax2.plot(prof["xi"], prof["phi_norm"], alpha=0)
+    ax2.set_ylabel("normalised by the mean")
+    lo, hi = ax.get_ylim()
+    m = np.mean(prof["phi"])
+    if m > 0:
+        ax2.set_ylim(lo / m, hi / m)
+    ax.set_title(title or "solid concentration profile (%d frames, t = %.3g-%.3g s)"
+                 % (prof["n_frames"], prof["t_first"], prof["t_last"]), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_flow_rate(series, steady, path, title=""):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    t = series["time"]
+    ax.plot(t, series["Q"], lw=1, label="Q(t)")
+    if steady and steady.get("index") is not None and np.isfinite(steady["mean"]):
+        ts = steady["t_steady"]
+        ax.axvline(ts, color="k", ls="--", lw=0.8, label="steady from %.3g s" % ts)
+        ax.hlines(steady["mean"], ts, t[-1], color="r",
+                  label="steady %.4g +/- %.2g kg/s" % (steady["mean"], steady["se"]))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("solid mass flow rate (kg/s)")
+    ax2 = ax.twinx()
+    qref = series["Qref"]
+    if np.all(np.isfinite(qref)) and np.all(qref > 0):
+        ax2.plot(t, series["Qstar"], alpha=0)
+        lo, hi = ax.get_ylim()
+        # Q* = Q / Qref; with constant Qref, rescale the axis exactly
+        if np.ptp(qref) < 1e-12 * np.max(qref):
+            ax2.set_ylim(lo / qref[0], hi / qref[0])
+        ax2.set_ylabel("dimensionless  Q / Q(all at Ugas)")
+    ax.legend(fontsize=8, loc="best")
+    ax.set_title(title or "solid flow rate", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_pressure(pr, path, title="", max_lines=8):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    times = pr["times"]
+    sel = np.unique(np.linspace(0, len(times) - 1, min(max_lines, len(times))).astype(int))
+    cmap = plt.get_cmap("viridis")
+    for k, i in enumerate(sel):
+        ax.plot(pr["x"], pr["p"][i], lw=0.8, color=cmap(k / max(1, len(sel) - 1)),
+                label="t = %g s" % times[i])
+    ax.plot(pr["x"], pr["p_mean"], "k-", lw=2, label="time average")
+    ax.set_xlabel("axial position (m)")
+    ax.set_ylabel("cross-section mean pressure (Pa)")
+    ax.legend(fontsize=7)
+    ax.set_title(title or "pressure along the pipe", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------
+# sweep plots
+# --------------------------------------------------------------------------
+def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="flowRate"):
+    """alpha x gas velocity with one marker per regime."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    seen = set()
+    for r in rows:
+        reg = str(r.get("regime", "unknown") or "unknown")
+        mk, col = REGIME_STYLE.get(reg, ("x", "gray"))
+        ax.scatter([r[xkey]], [r[ykey]], marker=mk, c=col, s=70,
+                   label=None if reg in seen else reg, edgecolors="k", linewidths=0.5)
+        seen.add(reg)
+        if annotate and isinstance(r.get(annotate), float) and math.isfinite(r[annotate]):
+            ax.annotate("%.3g" % r[annotate], (r[xkey], r[ykey]), textcoords="offset points",
+                        xytext=(6, 4), fontsize=6)
+    ax.set_xlabel("solid concentration  alpha" if xkey == "alpha" else xkey)
+    ax.set_ylabel("gas velocity (m/s)" if ykey == "Ugas" else ykey)
+    ax.legend(fontsize=8, loc="best")
+    ax.grid(alpha=0.3)
+    ax.set_title(title or "phase diagram", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return sorted(seen)
+
+
+def hysteresis_plot(paths, path, title="", plateaus=None):
+    """paths: dict name -> (t, Q, U(t) array).  Top: Q versus time for each
+    path with the gas velocity on a second axis.  Bottom: plateau means of Q
+    versus gas velocity per path (the hysteresis loop), when plateaus
+    (t_begin, t_end, U, path) are given."""
+    nrow = 2 if plateaus else 1
+    fig, axs = plt.subplots(nrow, 1, figsize=(7, 4 * nrow), squeeze=False)
+    ax = axs[0, 0]
+    ax2 = ax.twinx()
+    colors = {"up": "tab:red", "down": "tab:blue"}
+    for name, (t, q, u) in paths.items():
+        c = colors.get(name, None)
+        ax.plot(t, q, lw=1, color=c, label="flow rate, %s path" % name)
+        ax2.step(t, u, where="post", lw=1, ls="--", color=c, alpha=0.7,
+                 label="Ugas, %s path" % name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("solid mass flow rate (kg/s)")
+    ax2.set_ylabel("gas velocity (m/s)")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="best")
+    ax.set_title(title or "hysteresis", fontsize=9)
+    table = []
+    if plateaus:
+        bx = axs[1, 0]
+        for name, (t, q, u) in paths.items():
+            us, qs, es = [], [], []
+            for a, b, U, pth in plateaus:
+                if pth != name:
+                    continue
+                # skip the first 30 % of each plateau (adjustment)
+                a2 = a + 0.3 * (min(b, t[-1]) - a)
+                sel = (t >= a2) & (t < b)
+                if sel.sum() >= 2:
+                    us.append(U)
+                    qs.append(float(np.mean(q[sel])))
+                    es.append(float(np.std(q[sel], ddof=1) / math.sqrt(sel.sum())))
+                    table.append((name, U, qs[-1], es[-1], int(sel.sum())))
+            if us:
+                bx.errorbar(us, qs, yerr=es, fmt="o-", color=colors.get(name), label=name)
+        bx.set_xlabel("gas velocity (m/s)")
+        bx.set_ylabel("plateau mean flow rate (kg/s)")
+        bx.legend(fontsize=8)
+        bx.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return table
+
+
+def sensitivity_table(rows, param, csv_path, md_path, png_path=None,
+                      qkey="flowRate", sekey="flowRateSE"):
+    rows = sorted([r for r in rows if param in r], key=lambda r: r[param])
+    cols = [param, qkey, sekey, "flowRateStar", "regime", "status", "case"]
+    write_csv(csv_path, cols, rows)
+    lines = ["| %s | steady flow rate (kg/s) | dimensionless | regime |" % param,
+             "|---:|---:|---:|:---|"]
+    for r in rows:
+        q, se = r.get(qkey), r.get(sekey)
+        qs = r.get("flowRateStar", "")
+        if isinstance(q, float) and math.isfinite(q):
+            qtxt = "%.4g ± %.2g" % (q, se if isinstance(se, float) else float("nan"))
+        else:
+            qtxt = "n/a"
+        qstxt = ("%.3g" % qs) if isinstance(qs, float) and math.isfinite(qs) else "n/a"
+        lines.append("| %g | %s | %s | %s |" % (r[param], qtxt, qstxt, r.get("regime", "")))
+    with open(md_path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    if png_path:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        x = [r[param] for r in rows if isinstance(r.get(qkey), float)]
+        y = [r[qkey] for r in rows if isinstance(r.get(qkey), float)]
+        e = [r.get(sekey, 0.0) if isinstance(r.get(sekey), float) else 0.0
+             for r in rows if isinstance(r.get(qkey), float)]
+        ax.errorbar(x, y, yerr=e, fmt="o-", capsize=3)
+        for r in rows:
+            if isinstance(r.get(qkey), float):
+                ax.annotate(str(r.get("regime", "")), (r[param], r[qkey]), fontsize=7,
+                            textcoords="offset points", xytext=(4, 4))
+        ax.set_xlabel(param)
+        ax.set_ylabel("steady solid flow rate (kg/s)")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(png_path, dpi=120)
+        plt.close(fig)
+    return lines

@@ -1,0 +1,299 @@
+"""Parameter sweeps: copy a template case per grid point, edit its
+caseParameters, run ``./Allrun`` with up to j cases at once, keep a status
+table, resume an interrupted sweep.
+
+Status table ``<rundir>/sweep_status.csv``: one row per point with the case
+name, the parameter values, status (pending / running / done / failed),
+return code, wall time (s) and start/end times (UTC).  A point is *done*
+when its Allrun returned 0; the runner then also writes the marker file
+``<case>/.sweep_done``.  On a re-run:
+
+* done points (status done and marker present) are skipped;
+* unfinished points (running: the sweep was interrupted, or pending) and
+  failed points are re-run from a fresh copy of the template (the old case
+  directory is moved to ``<case>.old<k>`` unless --clean, then removed) --
+  failed points are kept as they are with --skip-failed.
+"""
+
+import csv
+import datetime
+import itertools
+import os
+import re
+import shlex
+import shutil
+import signal
+import subprocess
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from . import caseio
+
+STATUS_FILE = "sweep_status.csv"
+MARKER = ".sweep_done"
+BASE_COLUMNS = ["case", "status", "returncode", "wall_time", "start", "end"]
+
+
+def parse_set(specs):
+    """['nParticles=500,1000', 'Ugas=14,18'] -> [('nParticles', ['500',
+    '1000']), ('Ugas', ['14', '18'])] (order kept)."""
+    out = []
+    for s in specs:
+        if "=" not in s:
+            raise ValueError("--set expects KEY=V1,V2,...: %r" % s)
+        k, v = s.split("=", 1)
+        k = k.strip()
+        vals = [x.strip() for x in v.split(",") if x.strip()]
+        if not re.match(r"^[A-Za-z_]\w*$", k) or not vals:
+            raise ValueError("bad --set %r" % s)
+        out.append((k, vals))
+    return out
+
+
+def _token(v):
+    return re.sub(r"[^A-Za-z0-9.+-]", "_", str(v))
+
+
+def case_name(point, prefix=""):
+    """Case name encoding the point, e.g. nParticles500_Ugas14."""
+    name = "_".join("%s%s" % (k, _token(v)) for k, v in point)
+    return (prefix + "_" + name) if prefix else name
+
+
+def grid(sets):
+    keys = [k for k, _ in sets]
+    for combo in itertools.product(*[v for _, v in sets]):
+        yield list(zip(keys, combo))
+
+
+def _now():
+    return datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+class Sweep(object):
+    def __init__(self, template, rundir, sets, jobs=None, prefix="", command="./Allrun",
+                 skip_failed=False, clean=False, timeout=None, log=print):
+        self.template = os.path.abspath(template)
+        self.rundir = os.path.abspath(rundir)
+        self.sets = sets
+        self.keys = [k for k, _ in sets]
+        self.jobs = jobs or os.cpu_count() or 1
+        self.prefix = prefix
+        self.command = command
+        self.skip_failed = skip_failed
+        self.clean = clean
+        self.timeout = timeout
+        self.log = log
+        self.lock = threading.Lock()
+        self.table = {}
+        self.order = []
+        self.procs = {}
+        self.interrupted = False
+        if not os.path.isdir(self.template):
+            raise FileNotFoundError("template case %s not found" % self.template)
+        if not os.path.exists(os.path.join(self.template, "caseParameters")):
+            raise FileNotFoundError("template has no caseParameters")
+
+    # ---------------------------------------------------------------- table
+    @property
+    def status_path(self):
+        return os.path.join(self.rundir, STATUS_FILE)
+
+    def load_table(self):
+        self.table = {}
+        if os.path.exists(self.status_path):
+            with open(self.status_path, newline="") as fh:
+                for row in csv.DictReader(fh):
+                    self.table[row["case"]] = row
+
+    def save_table(self):
+        cols = BASE_COLUMNS[:1] + self.keys + BASE_COLUMNS[1:]
+        extra = sorted({k for r in self.table.values() for k in r} - set(cols))
+        cols += extra
+        names = self.order + sorted(set(self.table) - set(self.order))
+        tmp = self.status_path + ".tmp"
+        with open(tmp, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=cols)
+            w.writeheader()
+            for n in names:
+                w.writerow({c: self.table[n].get(c, "") for c in cols})
+        os.replace(tmp, self.status_path)
+
+    def update(self, name, **kw):
+        with self.lock:
+            self.table.setdefault(name, {"case": name}).update(
+                {k: ("" if v is None else str(v)) for k, v in kw.items()})
+            self.save_table()
+
+    # --------------------------------------------------------------- points
+    def points(self):
+        return [(case_name(p, self.prefix), p) for p in grid(self.sets)]
+
+    def is_done(self, name):
+        row = self.table.get(name)
+        return (row is not None and row.get("status") == "done"
+                and os.path.exists(os.path.join(self.rundir, name, MARKER)))
+
+    def prepare(self, name, point):
+        dst = os.path.join(self.rundir, name)
+        if os.path.exists(dst):
+            if self.clean:
+                shutil.rmtree(dst)
+            else:
+                k = 1
+                while os.path.exists("%s.old%d" % (dst, k)):
+                    k += 1
+                os.rename(dst, "%s.old%d" % (dst, k))
+        shutil.copytree(self.template, dst, symlinks=True)
+        appended = caseio.set_case_parameters(os.path.join(dst, "caseParameters"),
+                                              dict(point))
+        if appended:
+            self.log("warning: %s: keys %s not in the template's caseParameters; appended"
+                     % (name, ", ".join(appended)))
+        return dst
+
+    def run_one(self, name, point):
+        if self.interrupted:
+            return name, "pending"
+        dst = self.prepare(name, point)
+        t0 = time.time()
+        self.update(name, status="running", start=_now(), end="", returncode="",
+                    wall_time="", **dict(point))
+        self.log("[sweep] start %s" % name)
+        with open(os.path.join(dst, "log.sweep"), "w") as logf:
+            try:
+                # no intermediate shell: Allrun is our child (reaped by wait),
+                # in its own process group (stopped as a whole on interrupt)
+                argv = shlex.split(self.command)
+                if (len(argv) == 1 and os.path.isfile(os.path.join(dst, argv[0]))
+                        and not os.access(os.path.join(dst, argv[0]), os.X_OK)):
+                    argv = ["/bin/sh"] + argv  # script without the exec bit
+                p = subprocess.Popen(argv, cwd=dst, stdout=logf,
+                                     stderr=subprocess.STDOUT, start_new_session=True)
+            except OSError as e:
+                logf.write("cannot start: %s\n" % e)
+                self.update(name, status="failed", returncode=-1, end=_now(),
+                            wall_time="%.3f" % (time.time() - t0))
+                return name, "failed"
+            with self.lock:
+                self.procs[name] = p
+            try:
+                rc = p.wait(timeout=self.timeout)
+            except subprocess.TimeoutExpired:
+                self._kill(p)
+                rc = p.wait()
+                logf.write("\n[sweep] timeout after %s s\n" % self.timeout)
+            with self.lock:
+                self.procs.pop(name, None)
+        wall = time.time() - t0
+        if self.interrupted and rc != 0:
+            self.update(name, status="running", returncode=rc, wall_time="%.3f" % wall)
+            return name, "interrupted"
+        status = "done" if rc == 0 else "failed"
+        if status == "done":
+            with open(os.path.join(dst, MARKER), "w") as fh:
+                fh.write("%s %.3f\n" % (_now(), wall))
+        self.update(name, status=status, returncode=rc, end=_now(), wall_time="%.3f" % wall)
+        self.log("[sweep] %s %s (%.1f s)" % (status, name, wall))
+        return name, status
+
+    @staticmethod
+    def _kill(p):
+        try:
+            os.killpg(p.pid, signal.SIGTERM)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+    def run(self):
+        os.makedirs(self.rundir, exist_ok=True)
+        self.load_table()
+        pts = self.points()
+        self.order = [n for n, _ in pts]
+        todo = []
+        summary = {"skipped_done": [], "skipped_failed": [], "run": []}
+        for name, point in pts:
+            if self.is_done(name):
+                summary["skipped_done"].append(name)
+                continue
+            row = self.table.get(name)
+            if self.skip_failed and row is not None and row.get("status") == "failed":
+                summary["skipped_failed"].append(name)
+                continue
+            if row is None or row.get("status") not in ("failed",):
+                self.table.setdefault(name, {"case": name}).update(
+                    dict(point, status="pending"))
+            todo.append((name, point))
+        with self.lock:
+            self.save_table()
+        self.log("[sweep] %d points: %d done (skipped), %d to run, %d failed kept; %d at once"
+                 % (len(pts), len(summary["skipped_done"]), len(todo),
+                    len(summary["skipped_failed"]), self.jobs))
+        pool = ThreadPoolExecutor(max_workers=self.jobs)
+        futs = [pool.submit(self.run_one, n, p) for n, p in todo]
+        try:
+            for f in futs:
+                summary["run"].append(f.result())
+        except KeyboardInterrupt:
+            self.interrupted = True
+            with self.lock:
+                for p in list(self.procs.values()):
+                    self._kill(p)
+            pool.shutdown(wait=True)
+            raise
+        pool.shutdown(wait=True)
+        return summary
+
+
+def collect(rundir, out_csv=None, post=True, log=print):
+    """Collect each done point's steady flow rate (+SE), dimensionless rate,
+    regime and wall time into ``<rundir>/sweep_results.csv``.  With
+    post=True the per-case outputs are (re)computed when missing."""
+    import json
+    from . import pipeline
+    status = os.path.join(rundir, STATUS_FILE)
+    if not os.path.exists(status):
+        raise FileNotFoundError(status)
+    with open(status, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    out_rows = []
+    for r in rows:
+        case = os.path.join(rundir, r["case"])
+        rec = dict(r)
+        rec.update(flowRate="", flowRateSE="", flowRateStar="", flowRateStarSE="",
+                   tSteady="", regime="failed" if r.get("status") == "failed" else "")
+        try:
+            params = caseio.read_case_parameters(case)
+            geom = caseio.Geometry(params)
+            for k in ("nParticles", "Ugas", "friction", "restitution"):
+                if k in params and k not in rec:
+                    rec[k] = params[k]
+            rec["alpha"] = "%.4g" % geom.alpha_of(float(params["nParticles"]))
+            rec["orientation"] = "horizontal" if geom.horizontal else "vertical"
+        except Exception as e:  # noqa: BLE001
+            log("collect: %s: %s" % (r["case"], e))
+        if r.get("status") == "done":
+            summ = os.path.join(case, "results", "summary.json")
+            try:
+                if post and not os.path.exists(summ):
+                    pipeline.postprocess(case, log=lambda *a: None)
+                with open(summ) as fh:
+                    s = json.load(fh)
+                ss = s.get("steady_state", {})
+                rec.update(flowRate=ss.get("mean"), flowRateSE=ss.get("se"),
+                           flowRateStar=ss.get("mean_star"), flowRateStarSE=ss.get("se_star"),
+                           tSteady=ss.get("t_steady"), regime=s.get("regime", ""))
+            except Exception as e:  # noqa: BLE001
+                log("collect: post-processing %s failed: %s" % (r["case"], e))
+                rec["regime"] = "unknown"
+        out_rows.append(rec)
+    out_csv = out_csv or os.path.join(rundir, "sweep_results.csv")
+    first = ["case", "alpha", "Ugas", "regime", "flowRate", "flowRateSE", "flowRateStar",
+             "flowRateStarSE", "tSteady", "status", "wall_time"]
+    cols = first + sorted({k for r in out_rows for k in r} - set(first))
+    with open(out_csv, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        for r in out_rows:
+            w.writerow({c: ("" if r.get(c) is None else r.get(c, "")) for c in cols})
+    return out_csv, out_rows

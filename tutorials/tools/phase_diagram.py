@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Phase diagram: solid concentration alpha x gas velocity with one marker
+per regime, from a sweep results table (CSV with columns alpha (or
+nParticles), Ugas, regime, flowRate, ...; e.g. sweep.py --post output)."""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from granularpost import caseio, plots  # noqa: E402
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("table", nargs="+", help="results CSV file(s)")
+    ap.add_argument("-o", "--output", default="phase_diagram.png", help="PNG to write")
+    ap.add_argument("--title", default="", help="plot title")
+    ap.add_argument("--no-annotate", action="store_true",
+                    help="do not print the flow rate next to each marker")
+    a = ap.parse_args(argv)
+    rows = []
+    geom = caseio.Geometry(caseio.DEFAULT_PARAMETERS)
+    for t in a.table:
+        for r in plots.read_csv(t):
+            if not isinstance(r.get("alpha"), float) and isinstance(r.get("nParticles"), float):
+                r["alpha"] = geom.alpha_of(r["nParticles"])
+            if not isinstance(r.get("alpha"), float) or not isinstance(r.get("Ugas"), float):
+                continue
+            if not r.get("regime"):
+                r["regime"] = "unknown"
+            rows.append(r)
+    if not rows:
+        print("no rows with alpha and Ugas", file=sys.stderr)
+        return 1
+    regs = plots.phase_diagram(rows, a.output, title=a.title,
+                               annotate=None if a.no_annotate else "flowRate")
+    print("%d points, regimes %s -> %s" % (len(rows), ", ".join(regs), a.output))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

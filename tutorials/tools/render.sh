@@ -1,0 +1,46 @@
+#!/bin/bash
+# render.sh <case> [outdir] [extra render_snapshots.py options]
+# Renders the particle VTK dumps of <case> with pvbatch (spheres coloured by
+# axial velocity, PNG series) and assembles one contact sheet. Starts a
+# private Xvfb when DISPLAY is unset (and stops it at the end). If the case
+# has text dumps but no VTK dumps, converts the text dumps first.
+set -e
+if [ -z "$1" ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
+    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    exit 0
+fi
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+case_dir="$(cd "$1" && pwd)"; shift
+out="${1:-$case_dir/results/snapshots}"; [ $# -gt 0 ] && shift
+PY=/usr/bin/python3
+PVBATCH="${PVBATCH:-pvbatch}"
+command -v "$PVBATCH" >/dev/null || { echo "render.sh: pvbatch not found" >&2; exit 2; }
+if ! ls "$case_dir"/DEM/post/*.vtk >/dev/null 2>&1; then
+    echo "render.sh: no VTK dumps, converting text dumps"
+    "$PY" -c "import sys; sys.path.insert(0, '$here'); from granularpost import caseio; \
+print(len(caseio.dumps_to_vtk('$case_dir')), 'VTK files')"
+fi
+# ParaView opens the fluid case through an empty .foam file
+[ -d "$case_dir/system" ] && [ ! -e "$case_dir/case.foam" ] && touch "$case_dir/case.foam"
+xpid=""
+cleanup() { [ -n "$xpid" ] && kill "$xpid" 2>/dev/null || true; }
+trap cleanup EXIT
+if [ -z "$DISPLAY" ]; then
+    command -v Xvfb >/dev/null || { echo "render.sh: no DISPLAY and no Xvfb" >&2; exit 2; }
+    for n in $(seq 99 140); do
+        if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then
+            Xvfb ":$n" -screen 0 1920x1600x24 -nolisten tcp >/dev/null 2>&1 &
+            xpid=$!
+            export DISPLAY=":$n"
+            break
+        fi
+    done
+    [ -n "$xpid" ] || { echo "render.sh: no free X display" >&2; exit 2; }
+    for i in $(seq 1 150); do [ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] && break; sleep 0.1; done
+fi
+mkdir -p "$out"
+"$PVBATCH" "$here/render_snapshots.py" "$case_dir" --out "$out" "$@"
+dtarg=""
+[ -f "$case_dir/DEM/post/dt" ] && dtarg="--dt $(cat "$case_dir/DEM/post/dt")"
+"$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg \
+    --title "$(basename "$case_dir")"

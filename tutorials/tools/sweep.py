@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Sweep runner: copy a template case for every point of a parameter grid
+(case names encode the point), set the values in its caseParameters, run
+./Allrun with up to -j cases at once, record status (done/failed) and wall
+time per point in <rundir>/sweep_status.csv, and resume: a re-run skips
+points already done and re-runs unfinished (and, unless --skip-failed,
+failed) ones. --post collects steady flow rate, standard error, regime and
+wall time of every point into <rundir>/sweep_results.csv.
+
+Example:
+  sweep.py --template tutorials/verticalConveying --run-dir runs/vertical \\
+      --set nParticles=500,1000,1500,2000 --set Ugas=14,18,22 -j 2 --post
+"""
+import argparse
+import os
+import signal
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from granularpost import sweeprun  # noqa: E402
+
+
+def _sigterm(signum, frame):
+    raise KeyboardInterrupt
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--template", required=False, help="template case directory")
+    ap.add_argument("--run-dir", required=True, help="directory holding the sweep's cases")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...",
+                    help="caseParameters key and its values (repeat; grid = product)")
+    ap.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
+                    help="cases run at once (default: number of cores, %(default)s)")
+    ap.add_argument("--prefix", default="", help="prefix of the case names")
+    ap.add_argument("--command", default="./Allrun",
+                    help="command run in each case (default ./Allrun)")
+    ap.add_argument("--skip-failed", action="store_true",
+                    help="on resume keep failed points as they are (default: re-run them)")
+    ap.add_argument("--clean", action="store_true",
+                    help="delete the directory of a point that is re-run (default: keep it "
+                         "as <case>.old<k>)")
+    ap.add_argument("--timeout", type=float, default=None,
+                    help="kill a case after this many seconds (counts as failed)")
+    ap.add_argument("--post", action="store_true",
+                    help="after the runs, post-process the done points and write "
+                         "sweep_results.csv")
+    ap.add_argument("--post-only", action="store_true",
+                    help="only collect results of an existing sweep (no runs)")
+    ap.add_argument("--list", action="store_true", help="print the points and exit")
+    a = ap.parse_args(argv)
+    if not a.post_only:
+        if not a.template or not a.set:
+            ap.error("--template and at least one --set are needed (or --post-only)")
+        sets = sweeprun.parse_set(a.set)
+        if a.list:
+            for p in sweeprun.grid(sets):
+                print(sweeprun.case_name(p, a.prefix))
+            return 0
+        signal.signal(signal.SIGTERM, _sigterm)
+        sw = sweeprun.Sweep(a.template, a.run_dir, sets, jobs=a.jobs, prefix=a.prefix,
+                            command=a.command, skip_failed=a.skip_failed, clean=a.clean,
+                            timeout=a.timeout)
+        try:
+            summ = sw.run()
+        except KeyboardInterrupt:
+            print("[sweep] interrupted; re-run the same command to resume", file=sys.stderr)
+            return 130
+        failed = [n for n, s in summ["run"] if s == "failed"]
+        print("[sweep] finished: %d run, %d skipped (done), %d failed%s"
+              % (len(summ["run"]), len(summ["skipped_done"]), len(failed),
+                 (": " + ", ".join(failed)) if failed else ""))
+    if a.post or a.post_only:
+        path, rows = sweeprun.collect(a.run_dir)
+        print("[sweep] results of %d points in %s" % (len(rows), path))
+    if not a.post_only and failed:
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
