@@ -5,6 +5,7 @@
 #include "fix_couple_granular.h"
 #include "input.h"
 #include "lammps.h"
+#include "fix.h"
 #include "modify.h"
 #include "plugin_registry.h"
 #include "update.h"
@@ -63,6 +64,10 @@ void demEngine::command(const std::string &line) {
 void demEngine::enableCoupling() {
   if (lmp_->modify->find_fix("cfdForce") < 0)
     command("fix cfdForce all property/atom cfdForce vector yes no no 0 0 0");
+  // the fluid cell that held each particle at the last exchange (global
+  // cell number, -1 none): migrates with its atom, starts the next search
+  if (lmp_->modify->find_fix("cfdCell") < 0)
+    command("fix cfdCell all property/atom cfdCell scalar yes no no -1");
   if (lmp_->modify->find_fix("cfdCouple") < 0)
     command("fix cfdCouple all couple/granular property cfdForce");
   int ifix = lmp_->modify->find_fix("cfdCouple");
@@ -114,6 +119,11 @@ double *demEngine::rmass() const { return lmp_->atom->rmass; }
 int *demEngine::tag() const { return lmp_->atom->tag; }
 
 double **demEngine::cfdForce() { return fix_->force(); }
+
+double *demEngine::cfdCell() {
+  int ifix = lmp_->modify->find_fix("cfdCell");
+  return ifix < 0 ? nullptr : lmp_->modify->fix[ifix]->vector_atom;
+}
 
 double demEngine::totalMass() const {
   double m = 0.0, mall = 0.0;

@@ -48,6 +48,9 @@ public:
   // nLocal x 3 array that fix couple/granular adds to the DEM force.
   double **cfdForce();
 
+  // nLocal array: global fluid cell of each particle at the last exchange
+  double *cfdCell();
+
   double totalMass() const; // over all ranks
   void momentum(double p[3]) const; // sum m v over all ranks
 

@@ -320,6 +320,7 @@ void Foam::granular::granularCoupling::gatherLocal()
     double** w = dem_->omega();
     double* r = dem_->radius();
     int* tag = dem_->tag();
+    double* hint = dem_->cfdCell();
     // Between re-neighbourings LIGGGHTS lets atoms drift past a periodic
     // box face; map them back so that they are located in the mesh.
     double lo[3], hi[3];
@@ -343,7 +344,7 @@ void Foam::granular::granularCoupling::gatherLocal()
         local_.tag[i] = tag[i];
         local_.origProc[i] = Pstream::myProcNo();
         local_.origIndex[i] = i;
-        local_.cell[i] = -1;
+        local_.cell[i] = hint ? label(hint[i]) : -1;
         local_.owned[i] = true;
     }
 }
@@ -356,6 +357,11 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     scalar rMax = local_.size() ? max(local_.r) : 0;
     reduce(rMax, maxOp<scalar>());
     exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
+    {
+        double* hint = dem_->cfdCell();
+        const labelList& nh = exchange_.newHints();
+        forAll(nh, i) hint[i] = nh[i];
+    }
     stopTimer(LOCATE);
 
     nClipped_ = voidFraction_->update(here_, exchange_, eps_, epsP_);

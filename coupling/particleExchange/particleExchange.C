@@ -6,6 +6,8 @@ Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
     mesh_(mesh),
     procBb_(Pstream::nProcs()),
     meshBb_(mesh.points(), true),
+    globalCells_(mesh.nCells()),
+    hysteresis_(0.02),
     sendIndex_(Pstream::nProcs()),
     recvCount_(Pstream::nProcs(), 0)
 {
@@ -22,6 +24,27 @@ Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
 }
 
 
+bool Foam::granular::particleExchange::nearlyInCell
+(
+    const point& p,
+    label celli
+) const
+{
+    // Inside every face plane of the cell, each widened by a band of
+    // hysteresisTol times the cell size
+    const scalar band = hysteresis_*cbrt(mesh_.cellVolumes()[celli]);
+    const labelList& cFaces = mesh_.cells()[celli];
+    for (const label facei : cFaces)
+    {
+        vector n = mesh_.faceAreas()[facei];
+        n /= mag(n) + VSMALL;
+        if (mesh_.faceOwner()[facei] != celli) n = -n;
+        if (((p - mesh_.faceCentres()[facei]) & n) > band) return false;
+    }
+    return true;
+}
+
+
 Foam::label Foam::granular::particleExchange::locate
 (
     const point& p,
@@ -30,7 +53,10 @@ Foam::label Foam::granular::particleExchange::locate
 {
     if (hint >= 0)
     {
-        if (mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
+        // A centre on a face would hop between two cells every step, and
+        // each hop moves a whole particle volume: keep the cell it was in
+        // while it stays within a thin band of it.
+        if (nearlyInCell(p, hint))
         {
             return hint;
         }
@@ -107,8 +133,9 @@ void Foam::granular::particleExchange::distribute
     }
     forAll(dest, proci) sendIndex_[proci].transfer(dest[proci]);
 
-    // Send: 12 numbers a particle (tag and index exactly representable)
-    const label nPer = 12;
+    // Send: 13 numbers a particle (tag, index and the global cell that
+    // held it last time, all exactly representable)
+    const label nPer = 13;
     List<scalarList> sendBuf(nProcs), recvBuf;
     forAll(sendIndex_, proci)
     {
@@ -127,11 +154,12 @@ void Foam::granular::particleExchange::distribute
                 b[8 + d] = local.omega[i][d];
             }
             b[11] = local.r[i];
+            b[12] = local.cell[i];
         }
     }
     Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
-    DynamicList<label> tagD, procD, idxD;
+    DynamicList<label> tagD, procD, idxD, hintD;
     DynamicList<point> xD;
     DynamicList<vector> vD, wD;
     DynamicList<scalar> rD;
@@ -149,6 +177,8 @@ void Foam::granular::particleExchange::distribute
             vD.append(vector(b[5], b[6], b[7]));
             wD.append(vector(b[8], b[9], b[10]));
             rD.append(b[11]);
+            const label g = label(b[12]);
+            hintD.append(g >= 0 && globalCells_.isLocal(g) ? globalCells_.toLocal(g) : -1);
         }
     }
 
@@ -156,15 +186,12 @@ void Foam::granular::particleExchange::distribute
     here.r.transfer(rD); here.tag.transfer(tagD);
     here.origProc.transfer(procD); here.origIndex.transfer(idxD);
 
-    // Locate; keep the previous cell as a hint when the order is unchanged
-    labelList oldCell(here.cell);
+    // Locate, starting from the cell that held the particle last time
     here.cell.setSize(here.size());
     here.owned.setSize(here.size());
     forAll(here.x, k)
     {
-        const label hint =
-            (k < oldCell.size() && oldCell[k] >= 0) ? oldCell[k] : -1;
-        here.cell[k] = locate(here.x[k], hint);
+        here.cell[k] = locate(here.x[k], hintD[k]);
         here.owned[k] = here.cell[k] >= 0;
     }
 
@@ -177,6 +204,10 @@ void Foam::granular::particleExchange::distribute
             if (here.owned[k])
             {
                 ownedIdx[here.origProc[k]].append(here.origIndex[k]);
+                ownedIdx[here.origProc[k]].append
+                (
+                    globalCells_.toGlobal(here.cell[k])
+                );
             }
         }
         forAll(ownedIdx, proci) ownedSend[proci].transfer(ownedIdx[proci]);
@@ -185,12 +216,20 @@ void Foam::granular::particleExchange::distribute
 
     owner_.setSize(local.size());
     owner_ = -1;
+    newHint_.setSize(local.size());
+    newHint_ = -1;
     labelList nOwners(local.size(), 0);
     forAll(ownedRecv, proci)
     {
-        for (const label i : ownedRecv[proci])
+        const labelList& rec = ownedRecv[proci];
+        for (label j = 0; 2*j + 1 < rec.size(); ++j)
         {
-            if (owner_[i] < 0) owner_[i] = proci;
+            const label i = rec[2*j];
+            if (owner_[i] < 0)
+            {
+                owner_[i] = proci;
+                newHint_[i] = rec[2*j + 1];
+            }
             ++nOwners[i];
         }
     }

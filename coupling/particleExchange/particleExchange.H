@@ -16,6 +16,7 @@ Description
 
 #include "fvMesh.H"
 #include "boundBox.H"
+#include "globalIndex.H"
 #include "granularParcels.H"
 
 namespace Foam
@@ -33,6 +34,16 @@ class particleExchange
     //- Global mesh bounds
     boundBox meshBb_;
 
+    //- Global cell numbering (the hint a particle carries between steps)
+    globalIndex globalCells_;
+
+    //- Hysteresis band for keeping a particle in its previous cell,
+    //  as a fraction of the cell size
+    scalar hysteresis_;
+
+    //- Global cell now holding each local DEM particle
+    labelList newHint_;
+
     //- Per received parcel: which rank/index it came from, for the reply
     labelListList sendIndex_;   // [proc] local DEM indices sent there
     labelList recvCount_;       // parcels received from each proc
@@ -41,6 +52,7 @@ class particleExchange
     labelList owner_;
 
     label locate(const point& p, label hint) const;
+    bool nearlyInCell(const point& p, label celli) const;
 
 public:
     explicit particleExchange(const fvMesh& mesh);
@@ -48,7 +60,8 @@ public:
     const boundBox& meshBounds() const { return meshBb_; }
     const List<boundBox>& procBounds() const { return procBb_; }
 
-    //- Distribute local DEM particles. halo: distance (>= max radius for
+    //- Distribute local DEM particles; local.cell carries each particle's
+    //  global cell of the last step (-1 if none). halo: distance (>= max radius for
     //  spreading models, 0 otherwise) by which rank boxes are widened.
     //  Fatal error naming the particle when a centre lies in no cell.
     void distribute
@@ -66,6 +79,9 @@ public:
         const vectorField& fHere,
         vectorField& fLocal
     ) const;
+
+    //- Global cell of each local DEM particle after distribute()
+    const labelList& newHints() const { return newHint_; }
 
     //- True when p lies inside another rank's (halo-widened) box
     bool inOtherRank(const point& p, scalar halo) const;

@@ -41,13 +41,10 @@ def main():
     same_ids = set(ps) == set(pp)
     dev = max(math.dist(ps[i], pp[i]) for i in ps) / h if same_ids else float("inf")
     good = same_ids and fs == fp and dev < 1e-9
-    # Known gap, not asserted: a lateral start-up instability of the liquid
-    # bed (fluid velocity near the inlet grows to ~2 m/s within the first
-    # few coupling steps, then decays) amplifies solver-tolerance
-    # differences, so serial and 2-rank positions part after ~3 steps.
+    ok &= good
     print(f"short: {len(ps)} particles, dumps {fs} / {fp}, max position "
           f"difference {dev:.3e} of the column height (target 1e-9) -> "
-          f"{'ok' if good else 'MISS (known gap, not asserted)'}")
+          f"{'ok' if good else 'MISS'}")
     p = foamio.read_params("run-long-serial/caseParameters")
     es, ss, ns = bed_porosity("run-long-serial", p)
     ep, sp, npar = bed_porosity("run-long-np2", p)
