@@ -2,10 +2,10 @@
 
 #include "atom.h"
 #include "domain.h"
+#include "fix.h"
 #include "fix_couple_granular.h"
 #include "input.h"
 #include "lammps.h"
-#include "fix.h"
 #include "modify.h"
 #include "plugin_registry.h"
 #include "update.h"
@@ -34,11 +34,10 @@ demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
   // LIGGGHTS gets its own communicator so that none of its messages can
   // match a receive of OpenFOAM's on the same ranks.
   MPI_Comm_dup(comm, &comm_);
-  lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(store.size()), argv.data(),
-                               comm_);
+  lmp_ =
+      new LAMMPS_NS::LAMMPS(static_cast<int>(store.size()), argv.data(), comm_);
   gfPlugins::registerAll(lmp_);
-  gfPlugins::registerFix<LAMMPS_NS::FixCoupleGranular>(lmp_,
-                                                       "couple/granular");
+  gfPlugins::registerFix<LAMMPS_NS::FixCoupleGranular>(lmp_, "couple/granular");
 }
 
 demEngine::~demEngine() {
@@ -90,8 +89,7 @@ double demEngine::timeStep() const { return lmp_->update->dt; }
 
 double demEngine::time() const {
   return lmp_->update->atime +
-         (lmp_->update->ntimestep - lmp_->update->atimestep) *
-             lmp_->update->dt;
+         (lmp_->update->ntimestep - lmp_->update->atimestep) * lmp_->update->dt;
 }
 
 long demEngine::step() const { return lmp_->update->ntimestep; }

@@ -51,7 +51,7 @@ public:
   // nLocal array: global fluid cell of each particle at the last exchange
   double *cfdCell();
 
-  double totalMass() const; // over all ranks
+  double totalMass() const;         // over all ranks
   void momentum(double p[3]) const; // sum m v over all ranks
 
   LAMMPS_NS::LAMMPS *lammps() { return lmp_; }

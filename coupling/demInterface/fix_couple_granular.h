@@ -9,7 +9,7 @@
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
-FixStyle(couple/granular,FixCoupleGranular)
+FixStyle(couple / granular, FixCoupleGranular)
 #else
 
 #ifndef LMP_FIX_COUPLE_GRANULAR_H

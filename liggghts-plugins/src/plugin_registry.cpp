@@ -7,7 +7,8 @@
 
 namespace {
 
-typedef std::map<std::string, gfPlugins::FixCreatorFn> *LAMMPS_NS::Modify::*FixMapPtr;
+typedef std::map<std::string, gfPlugins::FixCreatorFn>
+    *LAMMPS_NS::Modify::*FixMapPtr;
 
 struct FixMapTag {
   friend FixMapPtr fixMapMember(FixMapTag);

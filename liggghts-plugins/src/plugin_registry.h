@@ -24,8 +24,7 @@ LAMMPS_NS::Fix *fixCreator(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   return new T(lmp, narg, arg);
 }
 
-template <class T>
-void registerFix(LAMMPS_NS::LAMMPS *lmp, const char *style) {
+template <class T> void registerFix(LAMMPS_NS::LAMMPS *lmp, const char *style) {
   registerFixCreator(lmp, style, &fixCreator<T>);
 }
 

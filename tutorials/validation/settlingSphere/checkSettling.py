@@ -1,27 +1,15 @@
 """Checks one settlingSphere run against the independent references."""
 import math
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import foamio  # noqa: E402
 import references as ref  # noqa: E402
 
 
-def params(path):
-    out = {}
-    for line in open(path):
-        m = re.match(r"\s*([A-Za-z_]\w*)\s+([^;]+);", line)
-        if m:
-            try:
-                out[m.group(1)] = float(m.group(2))
-            except ValueError:
-                pass
-    return out
-
-
 def main(run):
-    p = params(os.path.join(run, "caseParameters"))
+    p = foamio.read_params(os.path.join(run, "caseParameters"))
     d, rho_p, rho = p["d"], p["rhoP"], p["rhoF"]
     mu = rho * p["nuF"]
     # The particle sees the porosity of its own cell (centre method)
