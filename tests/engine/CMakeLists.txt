@@ -39,3 +39,6 @@ set_tests_properties(tutorial_restartRoundTrip PROPERTIES LABELS tutorial TIMEOU
 # the fluidized-bed and parallel cases use both cores themselves
 set_tests_properties(validation_fluidizedBed validation_parallelConsistency
                      PROPERTIES RUN_SERIAL TRUE)
+gf_case_test(tutorial_horizontalPipe_short tutorial 900
+             ${GF_TUT}/pneumaticConveying/horizontalPipe
+             settleTime=0.05 endTime=0.02 writeInterval=0.01)
