@@ -89,7 +89,7 @@ Foam::granular::granularCoupling::granularCoupling
     maxForceMismatch_(0),
     nClipped_(0),
     nCoupling_(0),
-    pendingImpulseCheck_(0),
+    budget_(false),
     timers_(NSTAGE, Zero)
 {
     wallStart_ = std::chrono::steady_clock::now();
@@ -258,15 +258,15 @@ Foam::granular::granularCoupling::granularCoupling
     // d(eps)/dt into the first continuity equation.
     if (!restarting)
     {
-        gatherLocal();
-        scalar rMax = local_.size() ? max(local_.r) : 0;
-        reduce(rMax, maxOp<scalar>());
-        exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
+        locateParticles();
         voidFraction_->update(here_, exchange_, eps_, epsP_);
         eps_.oldTime() == eps_;
     }
 
-    if (Pstream::master())
+    // The per-step momentum budget costs a global sum and a line of output
+    // every coupling step: written only when asked for (the validations)
+    budget_ = dict_.lookupOrDefault<Switch>("momentumBudget", false);
+    if (budget_ && Pstream::master())
     {
         mkDir("postProcessing/coupling");
         budgetFile_.reset
@@ -350,18 +350,22 @@ void Foam::granular::granularCoupling::gatherLocal()
 }
 
 
-void Foam::granular::granularCoupling::update(const volVectorField& U)
+void Foam::granular::granularCoupling::locateParticles()
 {
-    startTimer();
     gatherLocal();
     scalar rMax = local_.size() ? max(local_.r) : 0;
     reduce(rMax, maxOp<scalar>());
     exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
-    {
-        double* hint = dem_->cfdCell();
-        const labelList& nh = exchange_.newHints();
-        forAll(nh, i) hint[i] = nh[i];
-    }
+    double* hint = dem_->cfdCell();
+    const labelList& nh = exchange_.newHints();
+    forAll(nh, i) hint[i] = nh[i];
+}
+
+
+void Foam::granular::granularCoupling::update(const volVectorField& U)
+{
+    startTimer();
+    locateParticles();
     stopTimer(LOCATE);
 
     nClipped_ = voidFraction_->update(here_, exchange_, eps_, epsP_);
@@ -498,7 +502,7 @@ void Foam::granular::granularCoupling::evolve
     stopTimer(DEM);
     ++nCoupling_;
 
-    if (budgetFile_.valid() || Pstream::parRun())
+    if (budget_)
     {
         vector Pf(Zero);
         const scalarField& e = eps_.primitiveField();

@@ -90,7 +90,7 @@ private:
     label nClipped_;
     label nCoupling_;
     autoPtr<OFstream> budgetFile_;
-    scalar pendingImpulseCheck_;
+    bool budget_;
 
     // Timers [s]
     enum stage { DEM, LOCATE, VOIDFRACTION, FORCES, FLUID, EXCHANGE, NSTAGE };
@@ -101,6 +101,8 @@ private:
     void stopTimer(stage s);
 
     void gatherLocal();
+    //- Gather, distribute and locate; stores each particle's cell hint
+    void locateParticles();
 
     void checkDomain() const;
     void restartDEMIfNeeded();

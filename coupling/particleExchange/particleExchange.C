@@ -8,8 +8,7 @@ Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
     meshBb_(mesh.points(), true),
     globalCells_(mesh.nCells()),
     hysteresis_(0.02),
-    sendIndex_(Pstream::nProcs()),
-    recvCount_(Pstream::nProcs(), 0)
+    sendIndex_(Pstream::nProcs())
 {
     // The octree search's tet decomposition is built with a parallel sync
     // the first time it is needed: build it on every rank now, not on the
@@ -83,7 +82,6 @@ bool Foam::granular::particleExchange::inOtherRank
     {
         if (proci == Pstream::myProcNo()) continue;
         boundBox bb(procBb_[proci]);
-        bb.inflate(0);
         bb.min() -= vector::uniform(halo);
         bb.max() += vector::uniform(halo);
         if (bb.contains(p)) return true;
@@ -167,7 +165,6 @@ void Foam::granular::particleExchange::distribute
     {
         const scalarList& buf = recvBuf[proci];
         const label n = buf.size()/nPer;
-        recvCount_[proci] = n;
         for (label j = 0; j < n; ++j)
         {
             const scalar* b = &buf[nPer*j];

@@ -46,7 +46,6 @@ class particleExchange
 
     //- Per received parcel: which rank/index it came from, for the reply
     labelListList sendIndex_;   // [proc] local DEM indices sent there
-    labelList recvCount_;       // parcels received from each proc
 
     //- Owner (fluid rank) of each local DEM particle, -1 if none
     labelList owner_;

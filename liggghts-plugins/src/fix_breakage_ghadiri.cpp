@@ -82,27 +82,8 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       needValues(error, kStyle, narg, i, 1, k, "a file name");
       fileName_ = arg[i + 1];
       i += 2;
-    } else if (strcmp(k, "wall") == 0) {
-      needValues(error, kStyle, narg, i, 7, k, "'plane px py pz nx ny nz'");
-      if (strcmp(arg[i + 1], "plane") != 0)
-        fail(error, std::string("Illegal fix breakage/ghadiri command: "
-                                "keyword 'wall' got '") +
-                        arg[i + 1] + "'; allowed value is 'plane'");
-      double p[3], n[3];
-      for (int d = 0; d < 3; ++d) {
-        p[d] = argReal(error, kStyle, k, arg[i + 2 + d]);
-        n[d] = argReal(error, kStyle, k, arg[i + 5 + d]);
-      }
-      if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
-        fail(error, "Illegal fix breakage/ghadiri command: keyword 'wall' "
-                    "needs a non-zero normal");
-      walls_->addPlane(p, n);
-      i += 8;
-    } else if (strcmp(k, "primitive_walls") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
-      walls_->setReadPrimitive(
-          gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]));
-      i += 2;
+    } else if (int used = walls_->parseKeyword(kStyle, narg, arg, i)) {
+      i += used;
     } else if (strcmp(k, "particles") == 0) {
       needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
       particles_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);

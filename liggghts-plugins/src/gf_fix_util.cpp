@@ -67,6 +67,33 @@ void needValues(LAMMPS_NS::Error *error, const char *style, int narg, int i,
                     keyword + "' needs " + what);
 }
 
+int WallSet::parseKeyword(const char *style, int narg, char **arg, int i) {
+  const char *k = arg[i];
+  if (strcmp(k, "wall") == 0) {
+    needValues(error, style, narg, i, 7, k, "'plane px py pz nx ny nz'");
+    if (strcmp(arg[i + 1], "plane") != 0)
+      fail(error, std::string("Illegal fix ") + style +
+                      " command: keyword 'wall' got '" + arg[i + 1] +
+                      "'; allowed value is 'plane'");
+    double p[3], n[3];
+    for (int d = 0; d < 3; ++d) {
+      p[d] = argReal(error, style, k, arg[i + 2 + d]);
+      n[d] = argReal(error, style, k, arg[i + 5 + d]);
+    }
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+      fail(error, std::string("Illegal fix ") + style +
+                      " command: keyword 'wall' needs a non-zero normal");
+    addPlane(p, n);
+    return 8;
+  }
+  if (strcmp(k, "primitive_walls") == 0) {
+    needValues(error, style, narg, i, 1, k, "'yes' or 'no'");
+    setReadPrimitive(argYesNo(error, style, k, arg[i + 1]));
+    return 2;
+  }
+  return 0;
+}
+
 void WallSet::addPlane(const double *p, const double *n) {
   Plane pl;
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);

@@ -41,6 +41,10 @@ public:
   explicit WallSet(LAMMPS_NS::LAMMPS *lmp) : Pointers(lmp) {}
   void addPlane(const double *p, const double *n);
   void setReadPrimitive(bool v) { readPrimitive_ = v; }
+  // The wall keywords every wall-aware style shares: 'wall plane px py pz
+  // nx ny nz' and 'primitive_walls yes|no'. Returns the number of
+  // arguments consumed at arg[i], 0 when arg[i] is not one of them.
+  int parseKeyword(const char *style, int narg, char **arg, int i);
   // Called from Fix::init(): collects the LIGGGHTS primitive walls.
   void init();
   int count() const;
