@@ -4,12 +4,18 @@
 #include "domain.h"
 #include "fix.h"
 #include "fix_couple_granular.h"
+#include "fix_property_global.h"
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "pair.h"
 #include "plugin_registry.h"
 #include "update.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -129,6 +135,84 @@ double demEngine::totalMass() const {
     m += rmass()[i];
   MPI_Allreduce(&m, &mall, 1, MPI_DOUBLE, MPI_SUM, lmp_->world);
   return mall;
+}
+
+double demEngine::maxOverlap(long &id, double xyz[3]) const {
+  struct {
+    double value;
+    int rank;
+  } loc = {0.0, 0}, glob;
+  MPI_Comm_rank(lmp_->world, &loc.rank);
+  long locId = 0;
+  double locX[3] = {0.0, 0.0, 0.0};
+  LAMMPS_NS::Pair *pair = lmp_->force->pair;
+  LAMMPS_NS::NeighList *list = pair ? pair->list : nullptr;
+  double **xa = x();
+  double *r = radius();
+  if (list && r) {
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xa[i][0] - xa[j][0], dy = xa[i][1] - xa[j][1],
+                     dz = xa[i][2] - xa[j][2];
+        const double sum = r[i] + r[j];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= sum * sum)
+          continue;
+        const double frac = (sum - std::sqrt(rsq)) / std::min(r[i], r[j]);
+        if (frac > loc.value) {
+          loc.value = frac;
+          locId = tag()[i];
+          for (int k = 0; k < 3; ++k)
+            locX[k] = xa[i][k];
+        }
+      }
+    }
+  }
+  MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, lmp_->world);
+  // the owner of the largest overlap tells everyone which particle it is
+  double buf[4] = {static_cast<double>(locId), locX[0], locX[1], locX[2]};
+  MPI_Bcast(buf, 4, MPI_DOUBLE, glob.rank, lmp_->world);
+  id = static_cast<long>(buf[0]);
+  for (int k = 0; k < 3; ++k)
+    xyz[k] = buf[k + 1];
+  return glob.value;
+}
+
+double demEngine::contactTime() const {
+  // No contact can happen with fewer than two particles, and none matters
+  // when no fix integrates the motion (a held packed bed)
+  bool moving = false;
+  for (int i = 0; i < lmp_->modify->nfix; ++i)
+    moving = moving || lmp_->modify->fix[i]->time_integrate;
+  if (!moving || lmp_->atom->natoms < 2)
+    return 0.0;
+  LAMMPS_NS::Atom *a = lmp_->atom;
+  const int nt = a->ntypes;
+  LAMMPS_NS::Fix *f = lmp_->modify->find_fix_property(
+      "kn", "property/global", "peratomtypepair", nt, nt, "granular", false);
+  auto *kn = dynamic_cast<LAMMPS_NS::FixPropertyGlobal *>(f);
+  double mLoc = 1e300, mMin;
+  for (int i = 0; i < nLocal(); ++i)
+    mLoc = std::min(mLoc, rmass()[i]);
+  MPI_Allreduce(&mLoc, &mMin, 1, MPI_DOUBLE, MPI_MIN, lmp_->world);
+  if (!kn || mMin >= 1e300)
+    return 0.0;
+  double kMax = 0.0;
+  for (int i = 0; i < nt; ++i)
+    for (int j = 0; j < nt; ++j)
+      kMax = std::max(kMax, kn->compute_array(i, j));
+  return kMax > 0 ? M_PI * std::sqrt(0.5 * mMin / kMax) : 0.0;
+}
+
+int demEngine::firstNonFinite() const {
+  for (int i = 0; i < nLocal(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(x()[i][k]) || !std::isfinite(v()[i][k]))
+        return i;
+  return -1;
 }
 
 void demEngine::momentum(double p[3]) const {

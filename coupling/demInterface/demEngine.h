@@ -51,6 +51,22 @@ public:
   // nLocal array: global fluid cell of each particle at the last exchange
   double *cfdCell();
 
+  // Largest particle-particle overlap over all ranks, as a fraction of the
+  // smaller radius, from the pair style's neighbour list (the pairs the
+  // contact model sees). id/xyz: one particle of that pair. 0 if none.
+  double maxOverlap(long &id, double xyz[3]) const;
+
+  // Shortest undamped linear-spring contact time pi sqrt(m_eff / k_n) over
+  // the particle type pairs (m_eff = m/2 of the lightest particle), from
+  // the property/global kn of hooke/stiffness; 0 when there is none (a
+  // Hertz model, whose contact time depends on the impact speed), with
+  // fewer than two particles or when no fix integrates their motion.
+  double contactTime() const;
+
+  // Index of the first local particle with a non-finite position or
+  // velocity, or -1.
+  int firstNonFinite() const;
+
   double totalMass() const;         // over all ranks
   void momentum(double p[3]) const; // sum m v over all ranks
 

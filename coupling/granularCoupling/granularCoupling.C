@@ -90,6 +90,11 @@ Foam::granular::granularCoupling::granularCoupling
     nClipped_(0),
     nCoupling_(0),
     budget_(false),
+    guards_(true),
+    maxOverlap_(0.5),
+    maxCourant_(5),
+    overlapSeen_(0),
+    courantSeen_(0),
     timers_(NSTAGE, Zero)
 {
     wallStart_ = std::chrono::steady_clock::now();
@@ -253,6 +258,36 @@ Foam::granular::granularCoupling::granularCoupling
 
     checkDomain();
 
+    // Explicit time integration of a linear spring is stable for
+    // dt < 2 sqrt(m_eff/k) = t_c/1.57 (undamped); refused beyond t_c/3 to
+    // leave room for damping and many contacts, warned beyond t_c/20
+    // where the restitution of a damped contact drifts (drop test).
+    const scalar tc = dem_->contactTime();
+    if (tc > 0)
+    {
+        Info<< "Coupling: DEM dt = t_c/" << tc/dtDem_ << " (t_c = " << tc
+            << " s, undamped, lightest particle pair)" << endl;
+        if (dtDem_ > tc/3)
+        {
+            FatalErrorInFunction
+                << "DEM time step " << dtDem_ << " s is t_c/" << tc/dtDem_
+                << ", beyond the stable limit: with t_c = pi sqrt(m_eff/k_n) = "
+                << tc << " s (lightest pair, largest kn) the explicit spring "
+                << "integration needs dt < t_c/1.57; this suite refuses "
+                << "dt > t_c/3 = " << tc/3 << " s." << nl
+                << "    Set the DEM timestep to " << tc/20
+                << " s (t_c/20) or less." << exit(FatalError);
+        }
+        if (dtDem_ > tc/20)
+        {
+            WarningInFunction
+                << "DEM time step " << dtDem_ << " s is t_c/" << tc/dtDem_
+                << " (t_c = " << tc << " s): stable, but the restitution of "
+                << "damped contacts is off by more than 2 % above t_c/20 = "
+                << tc/20 << " s at low e." << endl;
+        }
+    }
+
     // A fresh start takes the porosity of the initial particles as its
     // old-time value too: starting from eps = 1 would put a spurious
     // d(eps)/dt into the first continuity equation.
@@ -262,6 +297,23 @@ Foam::granular::granularCoupling::granularCoupling
         voidFraction_->update(here_, exchange_, eps_, epsP_);
         eps_.oldTime() == eps_;
     }
+
+    if (dict_.found("guards"))
+    {
+        const dictionary& gd = dict_.subDict("guards");
+        guards_ = gd.lookupOrDefault<Switch>("active", true);
+        maxOverlap_ = gd.lookupOrDefault<scalar>("maxOverlap", maxOverlap_);
+        maxCourant_ = gd.lookupOrDefault<scalar>("maxCourant", maxCourant_);
+        if (maxOverlap_ <= 0 || maxCourant_ <= 0)
+        {
+            FatalIOErrorInFunction(gd)
+                << "guards: maxOverlap " << maxOverlap_ << " and maxCourant "
+                << maxCourant_ << " must be positive" << exit(FatalIOError);
+        }
+    }
+    Info<< "Coupling: guards " << (guards_ ? "on" : "off") << ", maxOverlap "
+        << maxOverlap_ << " of the smaller radius, maxCourant " << maxCourant_
+        << endl;
 
     // The per-step momentum budget costs a global sum and a line of output
     // every coupling step: written only when asked for (the validations)
@@ -362,9 +414,175 @@ void Foam::granular::granularCoupling::locateParticles()
 }
 
 
+void Foam::granular::granularCoupling::trip(const string& message)
+{
+    // The fields hold the values of the step's start: put the clock there
+    Time& rt = const_cast<Time&>(mesh_.time());
+    if (rt.timeIndex() - 1 <= rt.startTimeIndex())
+    {
+        // The step's start is the case's own start: nothing new to keep,
+        // and the start directory (user input) is left as it is
+        FatalErrorInFunction
+            << "Run-time guard: " << message.c_str() << nl
+            << "    Tripped in the first step after t = "
+            << rt.startTime().value() << " s; nothing was written."
+            << exit(FatalError);
+    }
+    rt.setTime(rt.value() - rt.deltaTValue(), rt.timeIndex() - 1);
+    rt.writeNow();
+    write();
+    FatalErrorInFunction
+        << "Run-time guard: " << message.c_str() << nl
+        << "    Wrote the last good state at t = " << rt.timeName()
+        << " s (fluid and DEM); after changing the setting, rerun the"
+        << " solver to restart from it (startFrom latestTime)."
+        << exit(FatalError);
+    std::abort();
+}
+
+
+void Foam::granular::granularCoupling::checkDEM()
+{
+    if (!guards_) return;
+    const Time& rt = mesh_.time();
+    const scalar t0 = rt.value() - rt.deltaTValue();
+    // NaN/Inf: that state cannot be written; the last write is the restart
+    const int bad = dem_->firstNonFinite();
+    label badId = bad >= 0 ? label(dem_->tag()[bad]) : -1;
+    reduce(badId, maxOp<label>());
+    if (badId >= 0)
+    {
+        FatalErrorInFunction
+            << "Run-time guard: particle id " << badId << " has a non-finite"
+            << " position or velocity at t = " << t0 << " s; the state is"
+            << " not written. Restart from the latest written time"
+            << " (startFrom latestTime) with a smaller DEM or fluid step."
+            << exit(FatalError);
+    }
+    // Outside the mesh (a wall gap, or walls that do not enclose the mesh)
+    const boundBox& bb = exchange_.meshBounds();
+    label outId = -1;
+    point outX(Zero);
+    {
+        double** x = dem_->x();
+        bool per[3];
+        for (int dd = 0; dd < 3; ++dd) per[dd] = dem_->periodic(dd);
+        const scalar tol = 1e-9*mag(bb.span());
+        for (int i = 0; i < dem_->nLocal() && outId < 0; ++i)
+        {
+            for (direction dd = 0; dd < 3; ++dd)
+            {
+                if (per[dd]) continue;
+                if (x[i][dd] < bb.min()[dd] - tol || x[i][dd] > bb.max()[dd] + tol)
+                {
+                    outId = dem_->tag()[i];
+                    outX = point(x[i][0], x[i][1], x[i][2]);
+                }
+            }
+        }
+    }
+    const label outAny = returnReduce(outId, maxOp<label>());
+    if (outAny >= 0)
+    {
+        if (outId != outAny) outX = point::uniform(-GREAT);
+        reduce(outX, maxOp<point>());
+        trip
+        (
+            "particle id " + Foam::name(outAny) + " at "
+          + Foam::name(outX.x()) + " " + Foam::name(outX.y()) + " "
+          + Foam::name(outX.z()) + " has left the fluid mesh "
+          + "(bounds " + Foam::name(bb.min().x()) + " .. "
+          + Foam::name(bb.max().x()) + " in x) at t = " + Foam::name(t0)
+          + " s; check that the DEM walls enclose the mesh"
+        );
+    }
+    long id = 0;
+    double xyz[3];
+    const scalar ov = dem_->maxOverlap(id, xyz);
+    overlapSeen_ = max(overlapSeen_, ov);
+    if (ov > maxOverlap_)
+    {
+        trip
+        (
+            "overlap " + Foam::name(ov) + " of the smaller radius above"
+          + " maxOverlap " + Foam::name(maxOverlap_) + " at particle id "
+          + Foam::name(label(id)) + " (" + Foam::name(xyz[0]) + " "
+          + Foam::name(xyz[1]) + " " + Foam::name(xyz[2]) + ") at t = "
+          + Foam::name(t0) + " s; the contacts are too soft for the impact"
+          + " speeds or the DEM step is too long (t_c/20 or less is safe)"
+        );
+    }
+}
+
+
+void Foam::granular::granularCoupling::checkFluid
+(
+    volVectorField& U,
+    volScalarField& p,
+    surfaceScalarField& phi
+)
+{
+    if (!guards_) return;
+    const Time& rt = mesh_.time();
+    const scalarField& V = mesh_.V().field();
+    const scalarField sumPhi(fvc::surfaceSum(mag(phi))().primitiveField());
+    const scalarField& e = eps_.primitiveField();
+    const vectorField& Uc = U.primitiveField();
+    scalar coMax = 0;
+    label cMax = -1;
+    label nanCell = -1;
+    forAll(Uc, c)
+    {
+        const scalar co = 0.5*sumPhi[c]/(V[c]*max(e[c], SMALL))*rt.deltaTValue();
+        if (!std::isfinite(co) || !std::isfinite(magSqr(Uc[c]))
+         || !std::isfinite(p[c]))
+        {
+            nanCell = c;
+            break;
+        }
+        if (co > coMax)
+        {
+            coMax = co;
+            cMax = c;
+        }
+    }
+    const label nanAny = returnReduce(nanCell, maxOp<label>());
+    const scalar coAll = returnReduce(coMax, maxOp<scalar>());
+    courantSeen_ = max(courantSeen_, coAll);
+    if (nanAny < 0 && coAll <= maxCourant_) return;
+
+    // Where: the cell centre on the rank that found it
+    point where = point::uniform(-GREAT);
+    if (nanAny >= 0 && nanCell == nanAny) where = mesh_.C()[nanCell];
+    if (nanAny < 0 && cMax >= 0 && coMax == coAll) where = mesh_.C()[cMax];
+    reduce(where, maxOp<point>());
+    const string at =
+        " in cell " + Foam::name(nanAny >= 0 ? nanAny : label(-1))
+      + " at (" + Foam::name(where.x()) + " " + Foam::name(where.y()) + " "
+      + Foam::name(where.z()) + ") at t = " + Foam::name(rt.value()) + " s";
+
+    // Back to the step's start, which the DEM has not left yet
+    U == U.oldTime();
+    p == p.oldTime();
+    phi == phi.oldTime();
+    if (nanAny >= 0)
+    {
+        trip("non-finite fluid velocity or pressure" + at);
+    }
+    trip
+    (
+        "fluid Courant number " + Foam::name(coAll) + " above maxCourant "
+      + Foam::name(maxCourant_) + " at (" + Foam::name(where.x()) + " "
+      + Foam::name(where.y()) + " " + Foam::name(where.z()) + ") at t = "
+      + Foam::name(rt.value()) + " s; lower deltaT (controlDict)"
+    );
+}
+
+
 void Foam::granular::granularCoupling::update(const volVectorField& U)
 {
     startTimer();
+    checkDEM();
     locateParticles();
     stopTimer(LOCATE);
 
@@ -441,7 +659,7 @@ void Foam::granular::granularCoupling::evolve
     tmp<volVectorField> tgradp;
     if (gradPForce_)
     {
-        tgradp = fvc::grad(p);
+        tgradp = voidFraction_->particleAverage(fvc::grad(p));
     }
 
     // Particle forces from the final fluid velocity; the fluid received
@@ -552,4 +770,8 @@ void Foam::granular::granularCoupling::report() const
     }
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;
+    Info<< "Guards: largest overlap " << overlapSeen_
+        << " of the smaller radius (limit " << maxOverlap_
+        << "), largest fluid Courant number " << courantSeen_ << " (limit "
+        << maxCourant_ << ")" << endl;
 }

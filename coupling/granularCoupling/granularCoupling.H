@@ -11,6 +11,15 @@ Description
       (fluid solve to t^{n+1})
       evolve(U,p): particle forces from the final U^{n+1}, CFD -> DEM, then
                   N DEM steps to t^{n+1} with the forces held.
+    Run-time guards (couplingProperties, all optional):
+      guards { active yes; maxOverlap 0.5; maxCourant 5; }
+    check every coupling step for NaN/Inf in particle or fluid data, a
+    particle outside the mesh, a particle-particle overlap above
+    maxOverlap x the smaller radius and a fluid Courant number (with the
+    interstitial velocity) above maxCourant. A trip writes the last state
+    that is still finite (fluid and DEM at one time, restartable with
+    startFrom latestTime) and stops with the particle or cell, the time
+    and the limit.
     Both phases thus receive the same impulse over the same interval, so
     fluid + particle momentum changes only by external forces.
 
@@ -92,6 +101,14 @@ private:
     autoPtr<OFstream> budgetFile_;
     bool budget_;
 
+    // Run-time guards (sub-dictionary guards): on a trip the last state
+    // that is still finite is written and the run stops naming the cause
+    bool guards_;
+    scalar maxOverlap_;           // of the smaller radius
+    scalar maxCourant_;           // fluid, interstitial velocity
+    scalar overlapSeen_;
+    scalar courantSeen_;
+
     // Timers [s]
     enum stage { DEM, LOCATE, VOIDFRACTION, FORCES, FLUID, EXCHANGE, NSTAGE };
     scalarList timers_;
@@ -106,6 +123,14 @@ private:
 
     void checkDomain() const;
     void restartDEMIfNeeded();
+
+    //- DEM state at the start of a fluid step: finite, inside the mesh,
+    //  overlaps below maxOverlap
+    void checkDEM();
+
+    //- Write the current fields (after stepping the clock back to the
+    //  time they hold) and the DEM, then stop with the message
+    [[noreturn]] void trip(const string& message);
 
 public:
     granularCoupling(const fvMesh& mesh, volScalarField& eps);
@@ -127,6 +152,15 @@ public:
     //- Fluid time derivative start: mark the fluid solve timer
     void startFluid() { startTimer(); }
     void endFluid() { stopTimer(FLUID); }
+
+    //- After the fluid solve: finite fields and Courant number below
+    //  maxCourant; on a trip the fields go back to the step's start
+    void checkFluid
+    (
+        volVectorField& U,
+        volScalarField& p,
+        surfaceScalarField& phi
+    );
 
     //- CFD -> DEM and DEM advance to the new fluid time
     void evolve(const volVectorField& U, const volScalarField& p);

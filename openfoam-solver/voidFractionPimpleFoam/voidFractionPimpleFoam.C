@@ -39,6 +39,9 @@ int main(int argc, char *argv[])
     const dimensionedScalar nu("nu", dimViscosity, coupling.nu());
     const dimensionedVector gStudy("g", dimAcceleration, coupling.g());
 
+    // The guards can put the fields back to the step's start
+    p.oldTime();
+    phi.oldTime();
     scalar sumLocalContErr = 0;
     const scalar tStart = runTime.value();
     const scalar tEnd = runTime.endTime().value();
@@ -68,6 +71,7 @@ int main(int argc, char *argv[])
             }
         }
         coupling.endFluid();
+        coupling.checkFluid(U, p, phi);
 
         coupling.evolve(U, p);
 
@@ -92,6 +96,13 @@ int main(int argc, char *argv[])
         }
     }
 
+    // The end is always restartable, also when a restart from a guard's
+    // write has shifted the write times off the end time
+    if (runTime.timeIndex() > runTime.startTimeIndex() && !runTime.writeTime())
+    {
+        runTime.writeNow();
+        coupling.write();
+    }
     coupling.report();
     Info<< "End\n" << endl;
     return 0;

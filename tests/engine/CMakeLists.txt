@@ -32,9 +32,13 @@ add_test(NAME validation_parallelConsistency
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runParallelCase.sh ${GF_TUT}/validation ${GF_WORK}/validation_parallel)
 add_test(NAME tutorial_restartRoundTrip
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restartRoundTrip.sh ${GF_WORK}/tutorial_restart)
+add_test(NAME stability_guardTrip
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/guardTrip.sh ${GF_WORK}/stability_guardTrip)
 set_tests_properties(validation_momentumBox validation_fluidizedBed validation_parallelConsistency
                      PROPERTIES LABELS validation TIMEOUT 1800 ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 set_tests_properties(tutorial_restartRoundTrip PROPERTIES LABELS tutorial TIMEOUT 900
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+set_tests_properties(stability_guardTrip PROPERTIES LABELS stability TIMEOUT 900
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 # the fluidized-bed and parallel cases use both cores themselves
 set_tests_properties(validation_fluidizedBed validation_parallelConsistency

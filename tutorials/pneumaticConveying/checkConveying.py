@@ -1,11 +1,17 @@
 """Self-check of a conveying run: the last particle dump keeps every
 particle, holds no NaN/Inf, and (with gas on) the solids move with the gas:
-mean axial velocity positive. Prints the figures."""
+mean axial velocity positive; and the void fraction the fluid sees holds
+the particles' volume (sum of (1 - eps) V over the cells of the latest
+written time equals N V_p to 1e-6; the fields are written with 10
+digits). Prints the figures."""
 import glob
 import math
 import os
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "common"))
+import foamio  # noqa: E402
 
 
 def last_dump(case):
@@ -13,6 +19,20 @@ def last_dump(case):
     if not files:
         return None
     return max(files, key=lambda f: int(re.findall(r"dump\.(\d+)\.txt", f)[0]))
+
+
+def solid_volume_error(case, par, n):
+    """Relative gap between the fluid's solid volume and the particles'
+    volume at the latest written time (None before the first write)."""
+    t = foamio.latest_time(case)
+    if t == "0" or not os.path.isfile(os.path.join(case, t, "voidfraction")):
+        return None
+    nc = int(float(par["nCellsX"])) * int(float(par["nCellsY"]))
+    d = float(par["d"])
+    vcell = float(par["pipeWidth"]) * float(par["pipeLength"]) * d / nc
+    eps = foamio.read_internal(os.path.join(case, t, "voidfraction"), nc)
+    vp = n * math.pi * d ** 3 / 6
+    return abs(sum(1 - e for e in eps) * vcell - vp) / vp
 
 
 def main(case):
@@ -36,7 +56,12 @@ def main(case):
     print(f"checkConveying: {os.path.basename(f)}: {len(rows)} particles "
           f"(expected {n_expect}), non-finite values {bad}, mean axial "
           f"velocity {va:.4f} m/s, solids flux {flux:.5f} kg/s")
-    return 0 if (len(rows) == n_expect and bad == 0 and va > 0) else 1
+    cons = solid_volume_error(case, par, n_expect)
+    if cons is not None:
+        print(f"checkConveying: solid volume seen by the fluid vs particles {cons:.1e} "
+              f"(target 1e-6)")
+    ok_cons = cons is None or cons < 1e-6
+    return 0 if (len(rows) == n_expect and bad == 0 and va > 0 and ok_cons) else 1
 
 
 if __name__ == "__main__":

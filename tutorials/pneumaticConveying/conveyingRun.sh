@@ -8,6 +8,8 @@ R="$GF_PYTHON $GF_ROOT/tutorials/validation/common/restitution.py --d $d --rho $
     echo "variable etaPP equal $($R --pair particle | awk '$1=="eta"{print $2}')"
     echo "variable etaPW equal $($R --pair wall | awk '$1=="eta"{print $2}')"
 } >DEM/in.damping
+"$GF_PYTHON" "$GF_ROOT/tutorials/pneumaticConveying/inletSchedule.py" caseParameters >constant/inletVelocity ||
+    { gfVerdict 1 "${PWD##*/} (bad caseParameters)"; exit 1; }
 [ -d constant/polyMesh ] || gfRun blockMesh || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
 # for the post-processing tools: cell centres and the DEM time step
 [ -f 0/C ] || gfRun postProcess -func writeCellCentres -time 0 >/dev/null

@@ -27,16 +27,28 @@ cleanup() { [ -n "$xpid" ] && kill "$xpid" 2>/dev/null || true; }
 trap cleanup EXIT
 if [ -z "$DISPLAY" ]; then
     command -v Xvfb >/dev/null || { echo "render.sh: no DISPLAY and no Xvfb" >&2; exit 2; }
-    for n in $(seq 99 140); do
-        if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then
-            Xvfb ":$n" -screen 0 1920x1600x24 -nolisten tcp >/dev/null 2>&1 &
-            xpid=$!
+    # An X server started with SIGUSR1 ignored signals its parent when it
+    # accepts connections (a socket file alone is not enough under load).
+    # Two renders started together can pick the same free display: the
+    # second Xvfb then exits (the lock is taken) and this one tries the next.
+    xready=0
+    trap 'xready=1' USR1
+    for n in $(seq 99 160); do
+        [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
+        (trap '' USR1; exec Xvfb ":$n" -screen 0 1920x1600x24 -nolisten tcp >/dev/null 2>&1) &
+        xpid=$!
+        for i in $(seq 1 600); do
+            [ "$xready" = 1 ] && break
+            kill -0 "$xpid" 2>/dev/null || break
+            sleep 0.1
+        done
+        if [ "$xready" = 1 ] && kill -0 "$xpid" 2>/dev/null; then
             export DISPLAY=":$n"
             break
         fi
+        xpid=""
     done
     [ -n "$xpid" ] || { echo "render.sh: no free X display" >&2; exit 2; }
-    for i in $(seq 1 150); do [ -e "/tmp/.X11-unix/X${DISPLAY#:}" ] && break; sleep 0.1; done
 fi
 mkdir -p "$out"
 "$PVBATCH" "$here/render_snapshots.py" "$case_dir" --out "$out" "$@"

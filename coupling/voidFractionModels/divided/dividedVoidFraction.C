@@ -79,7 +79,12 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
                         }
                     }
                 }
-                if (c < 0) c = mesh_.findCell(p);
+                // a point past the mesh (a wall overlap, a periodic side)
+                // is never in a cell: skip the search
+                if (c < 0 && mesh_.bounds().contains(p))
+                {
+                    c = mesh_.findCell(p);
+                }
             }
             if (c >= 0)
             {

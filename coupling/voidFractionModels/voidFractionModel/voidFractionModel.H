@@ -81,6 +81,19 @@ public:
         scalarField& epsP
     ) const;
 
+    //- A cell field as the particles of each cell see it: the transpose of
+    //  the volume spreading, so that summed over particles V_p f_p equals
+    //  sum_c (1 - eps_c) V_c f_c. Pairing A's -V_p grad p then exactly
+    //  complements the fluid's -eps grad p (SPEC section 3). Centre and
+    //  divided take the particle's own cell.
+    virtual tmp<volVectorField> particleAverage
+    (
+        const tmp<volVectorField>& f
+    ) const
+    {
+        return f;
+    }
+
     scalar minVoidFraction() const { return minVoidFraction_; }
 };
 

@@ -170,7 +170,8 @@ def format_regime(res):
 
 
 def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
-                kinematic=True, n_strips=20, method="mser", max_frames=100, log=print):
+                kinematic=True, n_strips=20, method="mser", max_frames=100, render_frames=48,
+                log=print):
     """All per-case outputs; returns the summary written to summary.json."""
     case = Case(case_path, dt=dt)
     out = case.outdir(outdir)
@@ -202,8 +203,10 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
     if render:
         import subprocess
         here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        # a 10 s run holds 1000 dumps: 48 evenly spaced frames show it (a
+        # frame costs about a second of software rendering)
         rc = subprocess.call(["bash", os.path.join(here, "render.sh"), case.path,
-                              os.path.join(out, "snapshots")])
+                              os.path.join(out, "snapshots"), "--max", str(render_frames)])
         summary["render"] = "ok" if rc == 0 else "failed (rc %d)" % rc
     write_json(os.path.join(out, "summary.json"), summary)
     return summary

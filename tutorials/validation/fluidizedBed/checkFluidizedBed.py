@@ -1,7 +1,10 @@
 """Checks fluidizedBed runs: porosity of the bed interior, time-averaged
 after averageFrom, from particle counts (independent of the solver's
 void-fraction model): eps = 1 - n V_p / (A dz) over the middle half of the
-bed height H = 2 <z>."""
+bed height H = 2 <z>. Also checks that the void fraction conserves particle
+volume: sum over cells of (1 - eps) V equals N V_p at every written time
+(to the 10 digits the fields are written with); a model that does not
+(eq. 11 taken as a gather next to walls) makes the column's flux pulse."""
 import glob
 import math
 import os
@@ -36,6 +39,27 @@ def bed_porosity(run, p):
     return m, sd, len(vals)
 
 
+def solid_volume_error(run, p):
+    """Largest relative gap between the fluid's solid volume and the
+    particles' volume over the written times."""
+    ncell = int(p["nxy"]) ** 2 * int(p["nz"])
+    vcell = p["width"] ** 2 * p["height"] / ncell
+    vp = math.pi * p["d"] ** 3 / 6
+    n = int(p["nLayers"]) * 36
+    worst = 0.0
+    for name in os.listdir(run):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if t <= 0 or not os.path.isfile(os.path.join(run, name, "voidfraction")):
+            continue
+        eps = foamio.read_internal(os.path.join(run, name, "voidfraction"), ncell)
+        vs = sum(1 - e for e in eps) * vcell
+        worst = max(worst, abs(vs - n * vp) / (n * vp))
+    return worst
+
+
 def main(runs):
     ok = True
     for run in runs:
@@ -53,17 +77,38 @@ def main(runs):
         err_bal = abs(eps - e_bal) / e_bal
         err_rz = abs(eps - e_rz) / e_rz
         consistent = model == "B" or (model == "A" and gradp in ("yes", "on", "true"))
-        if consistent:
+        fixed = consistent and sd < 1e-3 and eps > e_bal
+        if fixed:
+            # A static bed looser than the balance porosity cannot expand to
+            # it: Us lies below minimum fluidization of this packing, where
+            # the expansion targets do not apply (reported, not counted).
+            lo, hi = us, 1.0
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if ref.homogeneous_bed_porosity(mid, d, rp, rho, mu) < eps:
+                    lo = mid
+                else:
+                    hi = mid
+            good = True
+            target = (f"not fluidized: a fixed bed (porosity constant over the run) looser "
+                      f"than the balance porosity; the balance reaches eps {eps:.4f} only at "
+                      f"Us = {lo:.4f} m/s (minimum fluidization of this packing), so the "
+                      f"expansion targets do not apply")
+        elif consistent:
             good = err_bal < 0.03 and err_rz < 0.05
             target = "balance 3 %, RZ 5 %"
         else:
             good = err_bal > 0.10
             target = "inconsistent pairing: must miss the balance by > 10 %"
-        ok = ok and good
+        cons = solid_volume_error(run, p)
+        good_cons = cons < 1e-6
+        ok = ok and good and good_cons
         print(f"{run}: eps = {eps:.4f} +- {sd:.4f} ({n} dumps); balance "
               f"{e_bal:.4f} ({100 * err_bal:.2f} %), Richardson-Zaki {e_rz:.4f} "
               f"(n = {nrz:.3f}, {100 * err_rz:.2f} %), drag-only balance "
-              f"{e_wrong:.4f}; target: {target} -> {'ok' if good else 'MISS'}")
+              f"{e_wrong:.4f}; target: {target} -> {'n/a' if fixed else ('ok' if good else 'MISS')}; "
+              f"solid volume seen by the fluid vs particles {cons:.1e} (target 1e-6) -> "
+              f"{'ok' if good_cons else 'MISS'}")
     return 0 if ok else 1
 
 

@@ -1,0 +1,141 @@
+"""Collects the conveying study (runStudy.sh) into a results directory:
+the sweep tables, both phase diagrams, the hysteresis plot and plateau
+table, the friction and restitution sensitivity tables, a per-run table
+(wall time, time to steady state, steady flow rate) and the contact sheets
+of a few runs. Stages that have not run are reported and skipped.
+
+Usage: collectStudy.py RUNDIR OUTDIR"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOOLS = os.path.join(HERE, "..", "tools")
+PY = sys.executable
+
+
+def rows_of(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def write_rows(path, rows):
+    cols = []
+    for r in rows:
+        cols += [k for k in r if k not in cols]
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=cols)
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: r.get(c, "") for c in cols})
+
+
+def tool(name, *args):
+    cmd = [PY, os.path.join(TOOLS, name)] + [str(a) for a in args]
+    print("+", " ".join(cmd))
+    rc = subprocess.call(cmd)
+    if rc:
+        print("collectStudy: %s failed (exit %d)" % (name, rc))
+    return rc
+
+
+def _f(v, fmt):
+    try:
+        return fmt % float(v)
+    except (TypeError, ValueError):
+        return "-"
+
+
+def write_summary(out, table):
+    """summary.md: every finished point with its regime, steady flow rate
+    (standard error), dimensionless rate, time to steady state and wall
+    time, then the sensitivity tables."""
+    lines = ["# Conveying study: results", "",
+             "Regenerate: `tutorials/pneumaticConveying/runStudy.sh` (all stages) or",
+             "`runStudy.sh <stage> ... post`. Q: steady solid flow rate through the",
+             "cross-section (kg/s) with its standard error; Q*: Q divided by the",
+             "rate if every particle moved at the gas inlet velocity; t_s: time to",
+             "steady state (s, from the start, settling included); wall: the run's",
+             "wall time (s, shared with a second run on this 2-core machine).", ""]
+    for stage, rows in table.items():
+        lines += ["## %s" % stage, "",
+                  "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | SE | Q* | t_s (s) | wall (s) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in sorted(rows, key=lambda r: (float(r.get("nParticles", 0) or 0),
+                                             float(r.get("Ugas", 0) or 0), r["case"])):
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                r["case"], r.get("alpha", ""), r.get("Ugas", ""), r.get("friction", ""),
+                r.get("restitution", ""), r.get("regime", ""), _f(r.get("flowRate"), "%.4g"),
+                _f(r.get("flowRateSE"), "%.2g"), _f(r.get("flowRateStar"), "%.3f"),
+                _f(r.get("tSteady"), "%.2f"), _f(r.get("wall_time"), "%.0f")))
+        lines.append("")
+    for par in ("friction", "restitution"):
+        md = os.path.join(out, "sensitivity_%s.md" % par)
+        if os.path.exists(md):
+            lines += ["## sensitivity to %s (1000 particles, 14 m/s)" % par, "", open(md).read(), ""]
+    with open(os.path.join(out, "summary.md"), "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+
+def main(rundir, out):
+    os.makedirs(out, exist_ok=True)
+    table = {}
+    for stage in ("vertical", "horizontal", "friction", "restitution", "hysteresis", "timestep"):
+        src = os.path.join(rundir, stage, "sweep_results.csv")
+        if not os.path.exists(src):
+            print("collectStudy: %s: no results yet (%s)" % (stage, src))
+            continue
+        # points still pending or running are left out until they finish
+        table[stage] = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
+        write_rows(os.path.join(out, "%s_sweep.csv" % stage), table[stage])
+    for fam in ("vertical", "horizontal"):
+        if fam in table:
+            tool("phase_diagram.py", os.path.join(out, "%s_sweep.csv" % fam),
+                 "-o", os.path.join(out, "%s_phase_diagram.png" % fam),
+                 "--title", "%s pipe: regimes (SPEC 7 %s)" % (fam, "A" if fam == "vertical" else "B"))
+    # sensitivity: the swept points plus the base point of the vertical
+    # sweep (1000 particles, 14 m/s, friction 0.3, restitution 0.9)
+    base = [r for r in table.get("vertical", [])
+            if r.get("status") == "done" and float(r["nParticles"]) == 1000
+            and float(r["Ugas"]) == 14]
+    for par in ("friction", "restitution"):
+        if par in table:
+            path = os.path.join(out, "sensitivity_%s_points.csv" % par)
+            write_rows(path, table[par] + base)
+            tool("sensitivity_table.py", path, "--param", par,
+                 "-o", os.path.join(out, "sensitivity_%s" % par))
+    if "hysteresis" in table:
+        case = os.path.join(rundir, "hysteresis", table["hysteresis"][0]["case"])
+        tool("hysteresis_plot.py", case, "-o", os.path.join(out, "hysteresis.png"))
+    # per-run cost and steady state
+    runs = []
+    for stage, rows in table.items():
+        for r in rows:
+            runs.append({"stage": stage, "case": r["case"], "status": r.get("status", ""),
+                         "wall_time_s": r.get("wall_time", ""), "tSteady_s": r.get("tSteady", ""),
+                         "flowRate_kg_s": r.get("flowRate", ""), "flowRateSE": r.get("flowRateSE", ""),
+                         "regime": r.get("regime", "")})
+    if runs:
+        write_rows(os.path.join(out, "runs.csv"), runs)
+    write_summary(out, table)
+    # contact sheets of the phase-diagram corners
+    sheets = os.path.join(out, "contact_sheets")
+    for fam, cases in (("vertical", ("nParticles500_Ugas24", "nParticles2000_Ugas14",
+                                     "nParticles1000_Ugas14")),
+                       ("horizontal", ("nParticles500_Ugas30", "nParticles2000_Ugas10",
+                                       "nParticles1000_Ugas20"))):
+        for c in cases:
+            src = os.path.join(rundir, fam, c + "_endTime10", "results", "snapshots",
+                               "contact_sheet.png")
+            if os.path.exists(src):
+                os.makedirs(sheets, exist_ok=True)
+                shutil.copy(src, os.path.join(sheets, "%s_%s.png" % (fam, c)))
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1], sys.argv[2]))

@@ -1,0 +1,63 @@
+#!/bin/bash
+# The conveying study of SPEC 7 A/B: phase diagrams (alpha x gas velocity,
+# vertical and horizontal), the vertical hysteresis run and the vertical
+# sensitivity to friction and restitution; then the tables and plots in
+# results/ (next to this script).
+#
+# Usage: runStudy.sh [-j N] [-d RUNDIR] [stage ...]
+#   stages: vertical hysteresis friction restitution horizontal timestep post
+#   (default: all, in that order). timestep reruns the base point with a
+#   DEM step of t_c/113 (nDem 100) against the cases' t_c/22.6, the
+#   departure from the study's 1e-7 s that these cases make. Every stage resumes: points already
+#   done are skipped, an interrupted point restarts from its last write.
+#   RUNDIR (default $GF_RUNS or ../../../runs) holds the cases, outside the
+#   repository; about 8 min of one core per 10 s point of 1000 particles.
+cd "${0%/*}" || exit 1
+here=$PWD
+export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
+. "$GF_ROOT/etc/bashrc"
+jobs=$(nproc); runs="${GF_RUNS:-$(cd ../../.. && pwd)/runs}"
+while getopts "j:d:" o; do
+    case $o in
+        j) jobs=$OPTARG ;;
+        d) runs=$OPTARG ;;
+        *) echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2 ;;
+    esac
+done
+shift $((OPTIND - 1))
+stages="${*:-vertical hysteresis friction restitution horizontal timestep post}"
+mkdir -p "$runs" results
+tools="$GF_ROOT/tutorials/tools"
+sweep() { "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post "$@"; }
+V="--template $here/verticalPipe"
+H="--template $here/horizontalPipe"
+
+for s in $stages; do
+    case $s in
+    vertical)
+        sweep $V --run-dir "$runs/vertical" --set nParticles=500,1000,1500,2000 \
+            --set Ugas=14,19,24 --set endTime=10 ;;
+    hysteresis)
+        # 3 s at 14 m/s to steady flow, then the steps of the issue
+        sweep $V --run-dir "$runs/hysteresis" --set nParticles=1000 --set Ugas=14 \
+            --set rampStart=3.5 --set endTime=20 ;;
+    friction)
+        sweep $V --run-dir "$runs/friction" --set nParticles=1000 --set Ugas=14 \
+            --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
+    restitution)
+        sweep $V --run-dir "$runs/restitution" --set nParticles=1000 --set Ugas=14 \
+            --set restitution=0.1,0.2,0.3,1.0 --set endTime=10 ;;
+    horizontal)
+        sweep $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
+            --set Ugas=10,20,30 --set endTime=10 ;;
+    timestep)
+        sweep $V --run-dir "$runs/timestep" --set nParticles=1000 --set Ugas=14 \
+            --set nDem=100 --set endTime=10 ;;
+    post)
+        "$GF_PYTHON" "$here/collectStudy.py" "$runs" results ;;
+    *)
+        echo "runStudy.sh: unknown stage '$s' (allowed: vertical hysteresis friction" \
+             "restitution horizontal timestep post)" >&2
+        exit 2 ;;
+    esac
+done
