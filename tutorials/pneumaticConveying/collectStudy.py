@@ -14,6 +14,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "tools")
 PY = sys.executable
+sys.path.insert(0, TOOLS)
+from granularpost import sweeprun  # noqa: E402
 
 
 def rows_of(path):
@@ -84,6 +86,10 @@ def main(rundir, out):
     table = {}
     for stage in ("vertical", "horizontal", "friction", "restitution", "hysteresis", "timestep"):
         src = os.path.join(rundir, stage, "sweep_results.csv")
+        if os.path.exists(os.path.join(rundir, stage, sweeprun.STATUS_FILE)):
+            # fresh from the status table: a sweep still running has no
+            # up-to-date results file of its own
+            sweeprun.collect(os.path.join(rundir, stage), log=lambda *a: None)
         if not os.path.exists(src):
             print("collectStudy: %s: no results yet (%s)" % (stage, src))
             continue
