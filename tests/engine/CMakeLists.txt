@@ -32,6 +32,10 @@ add_test(NAME validation_parallelConsistency
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runParallelCase.sh ${GF_TUT}/validation ${GF_WORK}/validation_parallel)
 add_test(NAME tutorial_restartRoundTrip
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restartRoundTrip.sh ${GF_WORK}/tutorial_restart)
+add_test(NAME tutorial_hysteresis_short
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hysteresisShort.sh ${GF_WORK}/tutorial_hysteresis)
+set_tests_properties(tutorial_hysteresis_short PROPERTIES LABELS tutorial TIMEOUT 900
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 add_test(NAME stability_guardTrip
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/guardTrip.sh ${GF_WORK}/stability_guardTrip)
 set_tests_properties(validation_momentumBox validation_fluidizedBed validation_parallelConsistency
