@@ -414,6 +414,16 @@ void Foam::granular::granularCoupling::locateParticles()
 }
 
 
+namespace
+{
+Foam::string pointName(const Foam::point& p)
+{
+    return "(" + Foam::name(p.x()) + " " + Foam::name(p.y()) + " "
+        + Foam::name(p.z()) + ")";
+}
+}
+
+
 void Foam::granular::granularCoupling::trip(const string& message)
 {
     // The fields hold the values of the step's start: put the clock there
@@ -488,11 +498,9 @@ void Foam::granular::granularCoupling::checkDEM()
         reduce(outX, maxOp<point>());
         trip
         (
-            "particle id " + Foam::name(outAny) + " at "
-          + Foam::name(outX.x()) + " " + Foam::name(outX.y()) + " "
-          + Foam::name(outX.z()) + " has left the fluid mesh "
-          + "(bounds " + Foam::name(bb.min().x()) + " .. "
-          + Foam::name(bb.max().x()) + " in x) at t = " + Foam::name(t0)
+            "particle id " + Foam::name(outAny) + " at " + pointName(outX)
+          + " has left the fluid mesh (bounds " + pointName(bb.min())
+          + " .. " + pointName(bb.max()) + ") at t = " + Foam::name(t0)
           + " s; check that the DEM walls enclose the mesh"
         );
     }
@@ -506,9 +514,8 @@ void Foam::granular::granularCoupling::checkDEM()
         (
             "overlap " + Foam::name(ov) + " of the smaller radius above"
           + " maxOverlap " + Foam::name(maxOverlap_) + " at particle id "
-          + Foam::name(label(id)) + " (" + Foam::name(xyz[0]) + " "
-          + Foam::name(xyz[1]) + " " + Foam::name(xyz[2]) + ") at t = "
-          + Foam::name(t0) + " s; the contacts are too soft for the impact"
+          + Foam::name(label(id)) + " " + pointName(point(xyz[0], xyz[1], xyz[2]))
+          + " at t = " + Foam::name(t0) + " s; the contacts are too soft for the impact"
           + " speeds or the DEM step is too long (t_c/20 or less is safe)"
         );
     }
@@ -557,9 +564,7 @@ void Foam::granular::granularCoupling::checkFluid
     if (nanAny < 0 && cMax >= 0 && coMax == coAll) where = mesh_.C()[cMax];
     reduce(where, maxOp<point>());
     const string at =
-        " in cell " + Foam::name(nanAny >= 0 ? nanAny : label(-1))
-      + " at (" + Foam::name(where.x()) + " " + Foam::name(where.y()) + " "
-      + Foam::name(where.z()) + ") at t = " + Foam::name(rt.value()) + " s";
+        " at " + pointName(where) + " at t = " + Foam::name(rt.value()) + " s";
 
     // Back to the step's start, which the DEM has not left yet
     U == U.oldTime();
@@ -567,14 +572,16 @@ void Foam::granular::granularCoupling::checkFluid
     phi == phi.oldTime();
     if (nanAny >= 0)
     {
-        trip("non-finite fluid velocity or pressure" + at);
+        trip
+        (
+            "non-finite fluid velocity or pressure in cell "
+          + Foam::name(nanAny) + at
+        );
     }
     trip
     (
         "fluid Courant number " + Foam::name(coAll) + " above maxCourant "
-      + Foam::name(maxCourant_) + " at (" + Foam::name(where.x()) + " "
-      + Foam::name(where.y()) + " " + Foam::name(where.z()) + ") at t = "
-      + Foam::name(rt.value()) + " s; lower deltaT (controlDict)"
+      + Foam::name(maxCourant_) + at + "; lower deltaT (controlDict)"
     );
 }
 

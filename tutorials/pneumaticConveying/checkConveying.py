@@ -25,23 +25,17 @@ def solid_volume_error(case, par, n):
     """Relative gap between the fluid's solid volume and the particles'
     volume at the latest written time (None before the first write)."""
     t = foamio.latest_time(case)
-    if t == "0" or not os.path.isfile(os.path.join(case, t, "voidfraction")):
+    if t == "0":
         return None
-    nc = int(float(par["nCellsX"])) * int(float(par["nCellsY"]))
-    d = float(par["d"])
-    vcell = float(par["pipeWidth"]) * float(par["pipeLength"]) * d / nc
-    eps = foamio.read_internal(os.path.join(case, t, "voidfraction"), nc)
-    vp = n * math.pi * d ** 3 / 6
-    return abs(sum(1 - e for e in eps) * vcell - vp) / vp
+    nc = int(par["nCellsX"]) * int(par["nCellsY"])
+    d = par["d"]
+    vcell = par["pipeWidth"] * par["pipeLength"] * d / nc
+    return foamio.solid_volume_gap(os.path.join(case, t), nc, vcell, n * math.pi * d ** 3 / 6)
 
 
 def main(case):
-    par = {}
-    for line in open(os.path.join(case, "caseParameters")):
-        m = re.match(r"\s*(\w+)\s+([^;]+);", line)
-        if m:
-            par[m.group(1)] = m.group(2).strip()
-    n_expect = int(float(par["nParticles"]))
+    par = foamio.read_params(os.path.join(case, "caseParameters"))
+    n_expect = int(par["nParticles"])
     axis = 1 if par.get("pipeAxis", "y") == "y" else 0
     f = last_dump(case)
     if f is None:
@@ -52,7 +46,7 @@ def main(case):
     rows = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
     bad = sum(1 for r in rows for v in r if not math.isfinite(v))
     va = sum(r[5 + axis] for r in rows) / max(len(rows), 1)
-    flux = sum(r[9] * r[5 + axis] for r in rows) / float(par["pipeLength"])
+    flux = sum(r[9] * r[5 + axis] for r in rows) / par["pipeLength"]
     print(f"checkConveying: {os.path.basename(f)}: {len(rows)} particles "
           f"(expected {n_expect}), non-finite values {bad}, mean axial "
           f"velocity {va:.4f} m/s, solids flux {flux:.5f} kg/s")

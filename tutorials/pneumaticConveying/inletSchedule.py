@@ -11,8 +11,11 @@ shifted by settleTime. Steps take 1e-6 s (within one fluid step)."""
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "common"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "validation", "common"))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 import foamio  # noqa: E402
+from granularpost.profiles import step_schedule  # noqa: E402
 
 
 def fail(path, key, msg):
@@ -20,16 +23,15 @@ def fail(path, key, msg):
     sys.exit(1)
 
 
-def schedule(u0, top, step, interval, t0):
-    """(time, U) corners of the step schedule, fluid time t0 of the first step."""
-    n = int(round((top - u0) / step))
-    levels = [u0 + k * step for k in range(n + 1)] + [u0 + k * step for k in range(n - 1, -1, -1)]
+def schedule(u0, top, step, interval, t0, shift):
+    """(time, U) corners of the fluid's inlet table: the plateaus that
+    hysteresis_plot.py rebuilds (step_schedule, on the post-processing time
+    axis), moved onto the fluid's clock by -shift."""
+    _, plateaus = step_schedule(u0, top, step, interval, t0)
     pts = [(0.0, u0)]
-    t = t0
-    for k in range(1, len(levels)):
-        t += interval
-        pts.append((t - 1e-6, levels[k - 1]))
-        pts.append((t, levels[k]))
+    for (a, _, u, _), (_, _, uprev, _) in zip(plateaus[1:], plateaus[:-1]):
+        pts.append((a - shift - 1e-6, uprev))
+        pts.append((a - shift, u))
     return pts
 
 
@@ -47,8 +49,7 @@ def main(path):
         print("type fixedValue; value uniform %s;" % (vec % u0))
         return 0
     settle = p.get("settleTime", 0.0)
-    t0 = p["rampStart"] - settle
-    if t0 <= 0:
+    if p["rampStart"] <= settle:
         fail(path, "rampStart", "%g must be later than settleTime %g" % (p["rampStart"], settle))
     top = p.get("rampTop", 18.0)
     step = p.get("rampStep", 0.5)
@@ -57,7 +58,7 @@ def main(path):
         fail(path, "rampStep/rampInterval", "must be positive")
     if top <= u0 or abs((top - u0) / step - round((top - u0) / step)) > 1e-9:
         fail(path, "rampTop", "%g must exceed Ugas %g by a whole number of rampStep %g" % (top, u0, step))
-    pts = schedule(u0, top, step, interval, t0)
+    pts = schedule(u0, top, step, interval, p["rampStart"], settle)
     if p.get("endTime", 0) < pts[-1][0]:
         sys.stderr.write("%s: warning: endTime %g ends before the schedule (%g)\n"
                          % (path, p.get("endTime", 0), pts[-1][0]))

@@ -31,6 +31,8 @@ tools="$GF_ROOT/tutorials/tools"
 sweep() { "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post "$@"; }
 V="--template $here/verticalPipe"
 H="--template $here/horizontalPipe"
+# the base point of the hysteresis, sensitivity and time-step runs
+B="--set nParticles=1000 --set Ugas=14"
 
 for s in $stages; do
     case $s in
@@ -39,20 +41,17 @@ for s in $stages; do
             --set Ugas=14,19,24 --set endTime=10 ;;
     hysteresis)
         # 3 s at 14 m/s to steady flow, then the steps of the issue
-        sweep $V --run-dir "$runs/hysteresis" --set nParticles=1000 --set Ugas=14 \
-            --set rampStart=3.5 --set endTime=20 ;;
+        sweep $V --run-dir "$runs/hysteresis" $B --set rampStart=3.5 --set endTime=20 ;;
     friction)
-        sweep $V --run-dir "$runs/friction" --set nParticles=1000 --set Ugas=14 \
-            --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
+        sweep $V --run-dir "$runs/friction" $B --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
     restitution)
-        sweep $V --run-dir "$runs/restitution" --set nParticles=1000 --set Ugas=14 \
-            --set restitution=0.1,0.2,0.3,1.0 --set endTime=10 ;;
+        sweep $V --run-dir "$runs/restitution" $B --set restitution=0.1,0.2,0.3,1.0 \
+            --set endTime=10 ;;
     horizontal)
         sweep $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
             --set Ugas=10,20,30 --set endTime=10 ;;
     timestep)
-        sweep $V --run-dir "$runs/timestep" --set nParticles=1000 --set Ugas=14 \
-            --set nDem=100 --set endTime=10 ;;
+        sweep $V --run-dir "$runs/timestep" $B --set nDem=100 --set endTime=10 ;;
     post)
         "$GF_PYTHON" "$here/collectStudy.py" "$runs" results ;;
     *)

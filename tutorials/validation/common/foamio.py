@@ -46,3 +46,14 @@ def read_internal(path, ncells=None):
         return [float(x) for x in vals]
     vecs = re.findall(r"\(([^()]*)\)", body)[:n]
     return [tuple(map(float, v.split())) for v in vecs]
+
+
+def solid_volume_gap(time_dir, ncells, vcell, v_particles):
+    """Relative gap between the solid volume the fluid sees in a written
+    time (sum of (1 - eps) V over cells of equal volume vcell) and the
+    particles' volume; None when the time holds no voidfraction."""
+    path = os.path.join(time_dir, "voidfraction")
+    if not os.path.isfile(path):
+        return None
+    eps = read_internal(path, ncells)
+    return abs(sum(1 - e for e in eps) * vcell - v_particles) / v_particles

@@ -52,11 +52,9 @@ def solid_volume_error(run, p):
             t = float(name)
         except ValueError:
             continue
-        if t <= 0 or not os.path.isfile(os.path.join(run, name, "voidfraction")):
-            continue
-        eps = foamio.read_internal(os.path.join(run, name, "voidfraction"), ncell)
-        vs = sum(1 - e for e in eps) * vcell
-        worst = max(worst, abs(vs - n * vp) / (n * vp))
+        gap = foamio.solid_volume_gap(os.path.join(run, name), ncell, vcell, n * vp) if t > 0 else None
+        if gap is not None:
+            worst = max(worst, gap)
     return worst
 
 
