@@ -766,8 +766,13 @@ void Foam::granular::granularCoupling::report() const
     ).count();
     scalarList t(timers_);
     forAll(t, s) reduce(t[s], maxOp<scalar>());
+    // CPU time too: it measures the cost when other runs share the cores
+    // (the trade-study tool reads it)
+    scalar cpu = mesh_.time().elapsedCpuTime();
+    reduce(cpu, sumOp<scalar>());
     Info<< nl << "Coupling timing (max over ranks) after " << nCoupling_
-        << " coupling steps, wall " << wall << " s:" << nl;
+        << " coupling steps, wall " << wall << " s, cpu (all ranks) " << cpu
+        << " s:" << nl;
     scalar total = 0;
     forAll(t, s) total += t[s];
     forAll(t, s)

@@ -130,7 +130,8 @@ class SweepTest(_util.TmpDirCase):
 
     def test_resume_reruns_unfinished_only(self):
         self.assertEqual(self.sweep().returncode, 0)
-        # simulate a crash: one point left 'running', another lost its marker
+        # simulate a crash: one point left 'running' (killed without notice,
+        # so no wall time recorded), another lost its marker
         path = os.path.join(self.rundir, "sweep_status.csv")
         with open(path, newline="") as fh:
             rows = list(csv.DictReader(fh))
@@ -138,19 +139,32 @@ class SweepTest(_util.TmpDirCase):
         for r in rows:
             if r["case"] == "nParticles1000_Ugas14":
                 r["status"] = "running"
+                r["wall_time"] = ""
         with open(path, "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=cols)
             w.writeheader()
             w.writerows(rows)
+        crashed = os.path.join(self.rundir, "nParticles1000_Ugas14")
+        with open(os.path.join(crashed, "partial_output"), "w") as fh:
+            fh.write("written before the crash\n")
         os.remove(os.path.join(self.rundir, "nParticles500_Ugas18", ".sweep_done"))
         r = self.sweep()
         self.assertEqual(r.returncode, 0, r.stderr)
         starts = [e[0] for e in self.log_entries("start")]
         self.assertEqual(len(starts), 6)
         self.assertEqual(sorted(starts[4:]), ["nParticles1000_Ugas14", "nParticles500_Ugas18"])
-        self.assertTrue(all(v["status"] == "done" for v in self.status().values()))
-        # the old directory of a re-run point is kept aside
-        self.assertTrue(os.path.isdir(os.path.join(self.rundir, "nParticles1000_Ugas14.old1")))
+        st = self.status()
+        self.assertTrue(all(v["status"] == "done" for v in st.values()))
+        # the interrupted point continued in place: its output survives, it
+        # ran in two segments, and the first one's wall time is counted
+        self.assertTrue(os.path.exists(os.path.join(crashed, "partial_output")))
+        self.assertFalse(os.path.exists(crashed + ".old1"))
+        self.assertEqual(st["nParticles1000_Ugas14"]["segments"], "2")
+        self.assertGreater(float(st["nParticles1000_Ugas14"]["wall_time"]),
+                           float(st["nParticles500_Ugas14"]["wall_time"]))
+        # a point whose marker is missing is re-run from a fresh copy, the old
+        # directory kept aside
+        self.assertTrue(os.path.isdir(os.path.join(self.rundir, "nParticles500_Ugas18.old1")))
 
     def test_failed_points(self):
         flag = os.path.join(self.tmp, "fail")

@@ -6,6 +6,7 @@ of a few runs. Stages that have not run are reported and skipped.
 
 Usage: collectStudy.py RUNDIR OUTDIR"""
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -81,6 +82,38 @@ def write_summary(out, table):
         fh.write("\n".join(lines) + "\n")
 
 
+def rolling_effect(rundir, out, with_rolling):
+    """Effect of the rolling resistance (SPEC mu_r = 5e-5 m): the vertical
+    sweep without it (runs/vertical_noRolling, the first sweep, before the
+    tutorials applied fix rolling/cdt) against the sweep with it, point by
+    point: steady flow rate, the difference in units of the combined SE,
+    regime."""
+    src = os.path.join(rundir, "vertical_noRolling")
+    if not os.path.exists(os.path.join(src, sweeprun.STATUS_FILE)):
+        return
+    sweeprun.collect(src, log=lambda *a: None)
+    without = {r["case"]: r for r in rows_of(os.path.join(src, "sweep_results.csv"))
+               if r.get("status") == "done"}
+    rows = []
+    for r in with_rolling:
+        w = without.get(r["case"])
+        if w is None or r.get("status") != "done":
+            continue
+        try:
+            q1, s1 = float(r["flowRate"]), float(r["flowRateSE"])
+            q0, s0 = float(w["flowRate"]), float(w["flowRateSE"])
+        except (KeyError, ValueError):
+            continue
+        rows.append({"case": r["case"], "alpha": r.get("alpha", ""), "Ugas": r.get("Ugas", ""),
+                     "Q_noRolling": "%.5g" % q0, "SE_noRolling": "%.2g" % s0,
+                     "Q_rolling": "%.5g" % q1, "SE_rolling": "%.2g" % s1,
+                     "change_percent": "%.2f" % (100 * (q1 - q0) / q0),
+                     "change_in_SE": "%.1f" % ((q1 - q0) / math.hypot(s0, s1)),
+                     "regime_noRolling": w.get("regime", ""), "regime_rolling": r.get("regime", "")})
+    if rows:
+        write_rows(os.path.join(out, "rolling_friction_effect.csv"), rows)
+
+
 def main(rundir, out):
     os.makedirs(out, exist_ok=True)
     table = {}
@@ -126,6 +159,7 @@ def main(rundir, out):
     if runs:
         write_rows(os.path.join(out, "runs.csv"), runs)
     write_summary(out, table)
+    rolling_effect(rundir, out, table.get("vertical", []))
     # contact sheets of the phase-diagram corners
     sheets = os.path.join(out, "contact_sheets")
     for fam, cases in (("vertical", ("nParticles500_Ugas24", "nParticles2000_Ugas14",

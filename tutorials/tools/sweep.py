@@ -25,6 +25,9 @@ def _sigterm(signum, frame):
 
 
 def main(argv=None):
+    # the cases' Allrun find the suite through GF_ROOT
+    os.environ.setdefault("GF_ROOT", os.path.abspath(os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--template", required=False, help="template case directory")

@@ -9,10 +9,17 @@ when its Allrun returned 0; the runner then also writes the marker file
 ``<case>/.sweep_done``.  On a re-run:
 
 * done points (status done and marker present) are skipped;
-* unfinished points (running: the sweep was interrupted, or pending) and
-  failed points are re-run from a fresh copy of the template (the old case
-  directory is moved to ``<case>.old<k>`` unless --clean, then removed) --
-  failed points are kept as they are with --skip-failed.
+* interrupted points (status running: the sweep was stopped or killed
+  while the case ran) continue in place -- ``./Allrun`` is run again in the
+  existing case directory, and the cases restart from their last write;
+  the status table then counts the run's segments and sums their wall
+  times (a segment killed without notice is timed up to the newest file it
+  wrote);
+* pending points, failed points and done points whose marker is missing are
+  run from a fresh copy of the template (the old case directory is moved to
+  ``<case>.old<k>``, or removed with --clean); failed points are kept as
+  they are with --skip-failed; --clean also restarts interrupted points
+  from scratch.
 """
 
 import csv
@@ -67,13 +74,31 @@ def grid(sets):
         yield list(zip(keys, combo))
 
 
+def _template_ignore(src, names):
+    """Output of earlier runs in a template (tutorial) directory is not
+    copied: runs, logs, results, processor and time directories but 0."""
+    out = set()
+    for n in names:
+        if (n in ("run", "results", "postProcessing", MARKER) or n.startswith("run-")
+                or n.startswith("log.") or n.startswith("processor")):
+            out.add(n)
+        elif n != "0" and os.path.isdir(os.path.join(src, n)):
+            try:
+                float(n)
+                out.add(n)
+            except ValueError:
+                pass
+    return out
+
+
 def _now():
     return datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 class Sweep(object):
     def __init__(self, template, rundir, sets, jobs=None, prefix="", command="./Allrun",
-                 skip_failed=False, clean=False, timeout=None, log=print):
+                 skip_failed=False, clean=False, timeout=None, log=print, edit=None,
+                 params_file="caseParameters"):
         self.template = os.path.abspath(template)
         self.rundir = os.path.abspath(rundir)
         self.sets = sets
@@ -85,15 +110,20 @@ class Sweep(object):
         self.clean = clean
         self.timeout = timeout
         self.log = log
+        # edit(case_dir, point) writes a point into a fresh copy; default:
+        # the point's keys are caseParameters entries
+        self.edit = edit
+        self.params_file = params_file
         self.lock = threading.Lock()
         self.table = {}
         self.order = []
         self.procs = {}
         self.interrupted = False
+        self.resume = set()
         if not os.path.isdir(self.template):
             raise FileNotFoundError("template case %s not found" % self.template)
-        if not os.path.exists(os.path.join(self.template, "caseParameters")):
-            raise FileNotFoundError("template has no caseParameters")
+        if not os.path.exists(os.path.join(self.template, params_file)):
+            raise FileNotFoundError("template %s has no %s" % (self.template, params_file))
 
     # ---------------------------------------------------------------- table
     @property
@@ -135,8 +165,33 @@ class Sweep(object):
         return (row is not None and row.get("status") == "done"
                 and os.path.exists(os.path.join(self.rundir, name, MARKER)))
 
+    def _segment_wall(self, name):
+        """Wall time already spent on an interrupted point: as recorded when
+        the sweep stopped it, else (killed without notice) the earlier
+        segments' total plus the last segment's start to the newest file in
+        the case directory."""
+        row = self.table.get(name, {})
+        if row.get("wall_time"):
+            return float(row["wall_time"])
+        try:
+            t0 = datetime.datetime.strptime(row.get("segment_start") or row.get("start", ""),
+                                            "%Y-%m-%dT%H:%M:%SZ")
+        except ValueError:
+            return float(row.get("wall_before") or 0.0)
+        t0 = t0.replace(tzinfo=datetime.timezone.utc).timestamp()
+        newest = t0
+        for root, _, files in os.walk(os.path.join(self.rundir, name)):
+            for f in files:
+                try:
+                    newest = max(newest, os.path.getmtime(os.path.join(root, f)))
+                except OSError:
+                    pass
+        return float(row.get("wall_before") or 0.0) + max(0.0, newest - t0)
+
     def prepare(self, name, point):
         dst = os.path.join(self.rundir, name)
+        if name in self.resume:
+            return dst
         if os.path.exists(dst):
             if self.clean:
                 shutil.rmtree(dst)
@@ -145,9 +200,12 @@ class Sweep(object):
                 while os.path.exists("%s.old%d" % (dst, k)):
                     k += 1
                 os.rename(dst, "%s.old%d" % (dst, k))
-        shutil.copytree(self.template, dst, symlinks=True)
-        appended = caseio.set_case_parameters(os.path.join(dst, "caseParameters"),
-                                              dict(point))
+        shutil.copytree(self.template, dst, symlinks=True, ignore=_template_ignore)
+        if self.edit is not None:
+            appended = self.edit(dst, point)
+        else:
+            appended = caseio.set_case_parameters(os.path.join(dst, self.params_file),
+                                                  dict(point))
         if appended:
             self.log("warning: %s: keys %s not in the template's caseParameters; appended"
                      % (name, ", ".join(appended)))
@@ -156,12 +214,17 @@ class Sweep(object):
     def run_one(self, name, point):
         if self.interrupted:
             return name, "pending"
+        resumed = name in self.resume
+        before = self._segment_wall(name) if resumed else 0.0
+        segments = int(self.table.get(name, {}).get("segments") or 1) + 1 if resumed else 1
         dst = self.prepare(name, point)
         t0 = time.time()
-        self.update(name, status="running", start=_now(), end="", returncode="",
-                    wall_time="", **dict(point))
-        self.log("[sweep] start %s" % name)
-        with open(os.path.join(dst, "log.sweep"), "w") as logf:
+        start = self.table[name].get("start") if resumed else ""
+        self.update(name, status="running", start=start or _now(), end="", returncode="",
+                    wall_time="", segments=segments, segment_start=_now(),
+                    wall_before="%.3f" % before, **dict(point))
+        self.log("[sweep] %s %s" % ("resume" if resumed else "start", name))
+        with open(os.path.join(dst, "log.sweep"), "a" if resumed else "w") as logf:
             try:
                 # no intermediate shell: Allrun is our child (reaped by wait),
                 # in its own process group (stopped as a whole on interrupt)
@@ -186,7 +249,7 @@ class Sweep(object):
                 logf.write("\n[sweep] timeout after %s s\n" % self.timeout)
             with self.lock:
                 self.procs.pop(name, None)
-        wall = time.time() - t0
+        wall = time.time() - t0 + before
         if self.interrupted and rc != 0:
             self.update(name, status="running", returncode=rc, wall_time="%.3f" % wall)
             return name, "interrupted"
@@ -207,6 +270,10 @@ class Sweep(object):
 
     def run(self):
         os.makedirs(self.rundir, exist_ok=True)
+        # validation checkers import their shared references from ../common
+        common = os.path.join(os.path.dirname(self.template), "common")
+        if os.path.isdir(common):
+            shutil.copytree(common, os.path.join(self.rundir, "common"), dirs_exist_ok=True)
         self.load_table()
         pts = self.points()
         self.order = [n for n, _ in pts]
@@ -217,6 +284,11 @@ class Sweep(object):
                 summary["skipped_done"].append(name)
                 continue
             row = self.table.get(name)
+            if (not self.clean and row is not None and row.get("status") == "running"
+                    and os.path.exists(os.path.join(self.rundir, name, self.params_file))):
+                self.resume.add(name)
+                todo.append((name, point))
+                continue
             if self.skip_failed and row is not None and row.get("status") == "failed":
                 summary["skipped_failed"].append(name)
                 continue

@@ -27,7 +27,17 @@ def main(run):
             if not l.startswith("#")]
     n_part = rows[0][13]
     m = n_part * p["rhoP"] * math.pi * p["d"] ** 3 / 6
-    g = (0.0, 0.0, -9.81)
+    gm = float(p.get("gravity", 9.81))
+    g = (0.0, 0.0, -gm)
+    # Without gravity (the stability variants) the net impulse of a step is
+    # a sum of random drags that cancel, far below the round-off of the
+    # momenta being summed; the scale is then the particles' momentum
+    # content sqrt(2 M KE) (>= sum of m|v|, from DEM/post/energy.dat).
+    content = 0.0
+    epath = os.path.join(run, "DEM", "post", "energy.dat")
+    if gm == 0 and os.path.exists(epath):
+        ke = [float(l.split()[2]) for l in open(epath) if l.strip() and not l.startswith("#")]
+        content = math.sqrt(2 * m * max(ke)) if ke else 0.0
     worst_budget = 0.0
     ext_total = 0.0
     for a, b in zip(rows[1:], rows[2:]):
@@ -37,9 +47,11 @@ def main(run):
             star_b = pf[k] + pp[k] + 0.5 * dtd * fp[k]
             star_a = pfa[k] + ppa[k] + 0.5 * dtd * fpa[k]
             ext = dtf * (m * g[k] + (fp[k] + ff[k]))
-            scale = dtf * m * 9.81
+            # the step's external impulse (all zero at rest in still
+            # fluid: then the change itself, which must be 0)
+            scale = (dtf * m * gm if gm else content) or 1.0
             worst_budget = max(worst_budget, abs(star_b - star_a - ext) / scale)
-        ext_total += dtf * m * 9.81
+        ext_total += dtf * m * gm
     # equal and opposite drag: the solver's own per-step figure
     mismatch = None
     logf = os.path.join(run, "log.voidFractionPimpleFoam")
@@ -48,7 +60,8 @@ def main(run):
             mismatch = float(line.split()[-1])
     print(f"momentumBox: {len(rows)} coupling steps, {int(n_part)} particles; "
           f"worst per-step budget error {worst_budget:.3e} of the step's "
-          f"external impulse (target 1e-10); drag exchange mismatch "
+          f"external impulse{'' if gm else ' (no gravity: of the momentum content)'} "
+          f"(target 1e-10); drag exchange mismatch "
           f"{mismatch:.3e} (target 1e-12)")
     ok = worst_budget < 1e-10 and mismatch is not None and mismatch < 1e-12
     return 0 if ok else 1

@@ -1,0 +1,167 @@
+"""Trade-study tool: the numerics each setting value implies (against hand
+calculations), errors against the reference, Pareto front and the cheapest
+value within limits, and the whole command on a fake case whose 'solver'
+has a known error law and cost."""
+import csv
+import math
+import os
+import stat
+import subprocess
+
+from tests.post import _util
+from granularpost import tradestudy as T
+
+TRADE = os.path.join(_util.TOOLS, "trade_study.py")
+PARAMS = {"d": 2.8e-3, "rhoP": 1123.0, "kn": 5000.0, "dtFluid": 1e-4, "nDem": 20,
+          "Ugas": 14.0, "pipeLength": 1.0, "nCellsY": 250, "pipeWidth": 0.04}
+
+# fake Allrun: flow rate 1 + 1/nDem^2 (converges as the DEM step shrinks),
+# profile phi_i = 0.1 (1 + 0.5/nDem) on 4 strips, cost 2 nDem s
+FAKE_ALLRUN = r"""#!/bin/bash
+n=$(sed -n 's/^nDem *\([0-9]*\);.*/\1/p' caseParameters)
+mkdir -p results
+q=$(awk -v n=$n 'BEGIN{printf "%.12g", 1 + 1/(n*n)}')
+phi=$(awk -v n=$n 'BEGIN{printf "%.12g", 0.1*(1 + 0.5/n)}')
+cat > results/summary.json <<EOF
+{"steady_state": {"mean": $q, "se": 0.001}, "pressure": {"dp_inlet_outlet": 500}}
+EOF
+{ echo "# profile"; echo "x,phi"; for x in 1 2 3 4; do echo "$x,$phi"; done; } > results/concentration_profile.csv
+cpu=$((2 * n))
+echo "Coupling timing (max over ranks) after 10 coupling steps, wall $((3 * n)) s, cpu (all ranks) $cpu s:" > log.voidFractionPimpleFoam
+"""
+
+
+class EditsTest(_util.TmpDirCase):
+    def test_contact_time(self):
+        m = 1123.0 * math.pi / 6 * 2.8e-3 ** 3
+        self.assertAlmostEqual(T.contact_time(PARAMS), math.pi * math.sqrt(m / 2 / 5000.0),
+                               places=12)
+
+    def test_dem_step_fraction(self):
+        tc = T.contact_time(PARAMS)
+        for frac in (5, 20, 50, 200):
+            e = T.edits_for("demStep", str(frac), PARAMS)
+            # at least as fine as asked, and the next coarser whole number is not
+            self.assertLessEqual(1e-4 / e["nDem"], tc / frac * (1 + 1e-12))
+            self.assertGreater(1e-4 / (e["nDem"] - 1) if e["nDem"] > 1 else 1, tc / frac)
+
+    def test_stiffness_keeps_fraction(self):
+        frac0 = T.contact_time(PARAMS) / (1e-4 / 20)
+        for kn in (1e3, 1e4, 1e5):
+            e = T.edits_for("stiffness", str(kn), PARAMS)
+            tc = T.contact_time(dict(PARAMS, kn=kn))
+            self.assertEqual(float(e["kn"]), kn)
+            self.assertGreaterEqual(tc / (1e-4 / e["nDem"]), frac0 * (1 - 1e-9))
+            self.assertLess(tc / (1e-4 / (e["nDem"] - 1)), frac0)
+
+    def test_courant_and_dem_per_fluid(self):
+        e = T.edits_for("courant", "0.5", PARAMS)
+        dtd = 1e-4 / 20
+        self.assertEqual(e["nDem"], round(0.5 * 0.004 / 14 / dtd))
+        self.assertAlmostEqual(float(e["dtFluid"]), e["nDem"] * dtd, places=15)
+        e = T.edits_for("demPerFluid", "40", PARAMS)
+        self.assertEqual((e["nDem"], float(e["dtFluid"])), (40, 40 * dtd))
+        with self.assertRaises(T.SettingError):
+            T.edits_for("demPerFluid", "2.5", PARAMS)
+
+    def test_cell_size(self):
+        e = T.edits_for("cellSize", "2", PARAMS)
+        self.assertEqual((e["nCellsX"], e["nCellsY"]), (20, 500))
+        with self.assertRaises(T.SettingError) as cm:
+            T.edits_for("cellSize", "3", PARAMS)
+        self.assertIn("does not divide", str(cm.exception))
+
+    def test_bad_names_list_valid_ones(self):
+        with self.assertRaises(T.SettingError) as cm:
+            T.edits_for("dtDem", "1", PARAMS)
+        self.assertIn("demStep", str(cm.exception))
+        with self.assertRaises(T.SettingError) as cm:
+            T.edits_for("voidFraction", "cloud", PARAMS)
+        self.assertIn("centre, neighbourhood, divided", str(cm.exception))
+        with self.assertRaises(T.SettingError) as cm:
+            T.edits_for("courant", "0.5", {"dtFluid": 1e-4, "nDem": 2}, "caseX")
+        self.assertIn("caseX", str(cm.exception))
+        self.assertIn("Ugas", str(cm.exception))
+
+    def test_categorical_edit_writes_coupling_file(self):
+        case = os.path.join(self.tmp, "c")
+        os.makedirs(os.path.join(case, "constant"))
+        with open(os.path.join(case, "caseParameters"), "w") as fh:
+            fh.write("nDem 20;\n")
+        with open(os.path.join(case, "constant", "couplingProperties"), "w") as fh:
+            fh.write("voidFractionModel   neighbourhood;\nneighbourhoodCoeffs { minVoidFraction 0.3; }\n")
+        T.apply_edits(case, T.edits_for("voidFraction", "divided", PARAMS))
+        txt = open(os.path.join(case, "constant", "couplingProperties")).read()
+        self.assertIn("voidFractionModel   divided;", txt)
+        self.assertIn("neighbourhoodCoeffs { minVoidFraction 0.3; }", txt)
+
+
+class ErrorsTest(_util.TmpDirCase):
+    def test_conveying_errors(self):
+        ref = {"flowRate": 2.0, "flowRateSE": 0.03, "profile": [1.0, 2.0], "pressureDrop": 100}
+        m = {"flowRate": 2.1, "flowRateSE": 0.04, "profile": [1.0, 2.5], "pressureDrop": 90}
+        e = T.errors("conveying", m, ref)
+        self.assertAlmostEqual(e["flowRateError"], 0.05)
+        self.assertAlmostEqual(e["profileError"], 0.5 / math.sqrt(5))
+        self.assertAlmostEqual(e["pressureDropError"], 0.1)
+        self.assertAlmostEqual(e["flowRateNoise"], 0.05 / 2.0)
+
+    def test_pareto_and_choice(self):
+        rows = [{"value": "a", "cpu": 10, "flowRateError": 0.10, "profileError": 0.01},
+                {"value": "b", "cpu": 20, "flowRateError": 0.01, "profileError": 0.01},
+                {"value": "c", "cpu": 30, "flowRateError": 0.02, "profileError": 0.01},
+                {"value": "d", "cpu": 40, "flowRateError": 0.0, "profileError": 0.0}]
+        self.assertEqual(T.pareto(rows, err="flowRateError"), ["a", "b", "d"])
+        self.assertEqual(T.cheapest_within(rows, {"flowRateError": 0.02})["value"], "b")
+        self.assertIsNone(T.cheapest_within(rows, {"flowRateError": -1}))
+
+
+class CommandTest(_util.TmpDirCase):
+    def test_whole_command(self):
+        tpl = os.path.join(self.tmp, "tpl")
+        os.makedirs(tpl)
+        with open(os.path.join(tpl, "caseParameters"), "w") as fh:
+            fh.write("d 2.8e-3;\nrhoP 1123;\nkn 5000;\ndtFluid 1e-4;\nnDem 20;\n")
+        with open(os.path.join(tpl, "Allrun"), "w") as fh:
+            fh.write(FAKE_ALLRUN)
+        os.chmod(os.path.join(tpl, "Allrun"), 0o755 | stat.S_IXUSR)
+        rd = os.path.join(self.tmp, "runs")
+        cmd = [_util.PY, TRADE, "--template", tpl, "--scene", "conveying", "--setting",
+               "demPerFluid", "--values", "2,5,10,50", "--run-dir", rd, "-j", "2"]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        with open(os.path.join(rd, "trade_demPerFluid.csv"), newline="") as fh:
+            rows = {x["value"]: x for x in csv.DictReader(fh)}
+        # reference = finest = 2 DEM steps per fluid step
+        qref = 1 + 1 / 4.0
+        for n in (2, 5, 10, 50):
+            row = rows[str(n)]
+            self.assertAlmostEqual(float(row["cpu"]), 2 * n)
+            self.assertAlmostEqual(float(row["flowRateError"]),
+                                   abs(1 + 1.0 / n ** 2 - qref) / qref, places=6)
+            pe = abs((1 + 0.5 / n) - 1.25) / 1.25
+            self.assertAlmostEqual(float(row["profileError"]), pe, places=6)
+        # errors: 5 -> 16.8 % flow / 10 % profile; all coarser are worse:
+        # nothing but the reference is within 2 % / 5 %
+        self.assertEqual(rows["2"]["chosen"], "True")
+        self.assertTrue(os.path.exists(os.path.join(rd, "trade_demPerFluid.png")))
+        md = open(os.path.join(rd, "trade_demPerFluid.md")).read()
+        self.assertIn("| 2 (ref) |", md)
+        # a re-run resumes: nothing is run again, the tables are the same
+        r2 = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        self.assertEqual(r2.returncode, 0, r2.stderr)
+        self.assertIn("4 done (skipped)", r2.stdout + r2.stderr)
+
+    def test_bad_setting_value(self):
+        tpl = os.path.join(self.tmp, "tpl")
+        os.makedirs(tpl)
+        with open(os.path.join(tpl, "caseParameters"), "w") as fh:
+            fh.write("dtFluid 1e-4;\nnDem 20;\n")
+        r = subprocess.run([_util.PY, TRADE, "--template", tpl, "--scene", "conveying",
+                            "--setting", "cellSize", "--values", "2,4",
+                            "--run-dir", os.path.join(self.tmp, "r")],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("pipeWidth", r.stderr)
+        self.assertIn("caseParameters", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "r")))

@@ -1,0 +1,425 @@
+"""Speed/accuracy trade study: run one case at several values of one
+numerical setting, measure the cost of each run and its error against a
+reference run (the finest value), and write a table and a cost-versus-error
+(Pareto) plot.
+
+A *setting* maps one value to the case edits it implies, so the other
+numerical parameters follow it the way a user would keep them consistent:
+
+=================  ==========================================================
+demStep            DEM step as a fraction of the collision time t_c
+                   (value 20 means dt_DEM = t_c/20). t_c = pi sqrt(m_eff/kn),
+                   m_eff = m/2 (SPEC section 1, the coupling's start-up
+                   check). The fluid step is kept, nDem = ceil(dtFluid/dt).
+stiffness          spring stiffness kn (N/m); the DEM step follows t_c at the
+                   case's own fraction t_c/dt_DEM (nDem recomputed).
+demPerFluid        DEM steps per fluid step; the DEM step is kept and the
+                   fluid step is nDem times it.
+courant            nominal fluid Courant number Ugas dtFluid / dy (inlet
+                   velocity over the axial cell size); dtFluid rounded to a
+                   whole number of the case's DEM steps.
+voidFraction       centre | neighbourhood | divided (SPEC eq. 10-12).
+coupling           implicit | explicit momentum coupling (SPEC eq. 4).
+cellSize           cell size in mm, square cells across and along the pipe.
+=================  ==========================================================
+
+Cost is the CPU time of the coupled loop (the coupling's timing report at
+the end of the solver log, summed over restart segments), which unlike the
+wall time is not inflated when other runs share the cores; the wall time is
+kept alongside.
+
+Errors against the reference, per scene (``metrics``):
+
+conveying       steady solid flow rate (relative), concentration profile
+                (relative L2 of phi over the strips), pressure drop inlet to
+                outlet (relative); the combined standard error of the two
+                flow rates is printed as the noise floor of that error.
+settling        terminal velocity (relative) and velocity history (largest
+                difference over the common times, relative to the
+                reference's terminal velocity).
+fluidizedBed    mean bed porosity (relative).
+"""
+
+import csv
+import glob
+import json
+import math
+import os
+import re
+
+from . import caseio
+
+SETTINGS = ("demStep", "stiffness", "demPerFluid", "courant", "voidFraction",
+            "coupling", "cellSize")
+CATEGORICAL = {"voidFraction": ("centre", "neighbourhood", "divided"),
+               "coupling": ("implicit", "explicit")}
+# the direction of "finer": the reference is the finest numeric value
+FINER = {"demStep": max, "stiffness": max, "demPerFluid": min, "courant": min,
+         "cellSize": min}
+REFERENCE = {"voidFraction": "divided", "coupling": "implicit"}
+COUPLING_FILE = "constant/couplingProperties"
+
+
+class SettingError(ValueError):
+    pass
+
+
+def _need(params, keys, setting, path):
+    miss = [k for k in keys if k not in params]
+    if miss:
+        raise SettingError("%s: setting '%s' needs the keys %s, missing: %s"
+                           % (path, setting, ", ".join(keys), ", ".join(miss)))
+
+
+def contact_time(params):
+    """t_c = pi sqrt(m_eff/kn), m_eff = m/2 (two equal spheres, undamped)."""
+    m = float(params["rhoP"]) * math.pi / 6.0 * float(params["d"]) ** 3
+    return math.pi * math.sqrt(0.5 * m / float(params["kn"]))
+
+
+def edits_for(setting, value, params, path="caseParameters"):
+    """The case edits of one value: a dict of caseParameters keys, plus keys
+    of the form 'constant/couplingProperties:<entry>' for that file, and a
+    'note' describing the resulting numerics."""
+    if setting not in SETTINGS:
+        raise SettingError("unknown setting '%s'; valid settings: %s"
+                           % (setting, ", ".join(SETTINGS)))
+    if setting in CATEGORICAL:
+        if value not in CATEGORICAL[setting]:
+            raise SettingError("setting '%s': value '%s' not allowed; valid values: %s"
+                               % (setting, value, ", ".join(CATEGORICAL[setting])))
+        key = "voidFractionModel" if setting == "voidFraction" else "momentumCoupling"
+        return {COUPLING_FILE + ":" + key: value, "note": "%s %s" % (key, value)}
+    try:
+        v = float(value)
+    except ValueError:
+        raise SettingError("setting '%s' takes a number, got '%s'" % (setting, value))
+    if v <= 0:
+        raise SettingError("setting '%s' takes a positive number, got '%s'" % (setting, value))
+    if setting in ("demStep", "stiffness", "demPerFluid", "courant"):
+        _need(params, ["dtFluid", "nDem"], setting, path)
+    dtf, ndem = float(params.get("dtFluid", 0)), int(params.get("nDem", 1))
+    if setting == "demStep":
+        _need(params, ["d", "rhoP", "kn"], setting, path)
+        tc = contact_time(params)
+        n = max(1, int(math.ceil(dtf / (tc / v) - 1e-9)))
+        return {"nDem": n, "note": "dt_DEM = t_c/%.4g (t_c %.4g s, %d per fluid step)"
+                % (tc * n / dtf, tc, n)}
+    if setting == "stiffness":
+        _need(params, ["d", "rhoP", "kn"], setting, path)
+        frac = contact_time(params) / (dtf / ndem)
+        p2 = dict(params, kn=v)
+        tc = contact_time(p2)
+        n = max(1, int(math.ceil(dtf / (tc / frac) - 1e-9)))
+        return {"kn": "%g" % v, "nDem": n,
+                "note": "kn %g N/m, t_c %.4g s, dt_DEM = t_c/%.4g" % (v, tc, tc * n / dtf)}
+    if setting == "demPerFluid":
+        n = int(round(v))
+        if abs(n - v) > 1e-9:
+            raise SettingError("setting 'demPerFluid' takes a whole number, got '%s'" % value)
+        dtd = dtf / ndem
+        return {"nDem": n, "dtFluid": "%.10g" % (n * dtd),
+                "note": "dtFluid %.4g s = %d x dt_DEM %.4g s" % (n * dtd, n, dtd)}
+    if setting == "courant":
+        _need(params, ["Ugas", "pipeLength", "nCellsY"], setting, path)
+        dy = float(params["pipeLength"]) / float(params["nCellsY"])
+        dtd = dtf / ndem
+        n = max(1, int(round(v * dy / float(params["Ugas"]) / dtd)))
+        return {"nDem": n, "dtFluid": "%.10g" % (n * dtd),
+                "note": "Co %.3g: dtFluid %.4g s = %d DEM steps"
+                % (float(params["Ugas"]) * n * dtd / dy, n * dtd, n)}
+    if setting == "cellSize":
+        _need(params, ["pipeWidth", "pipeLength"], setting, path)
+        h = v * 1e-3
+        nx = int(round(float(params["pipeWidth"]) / h))
+        ny = int(round(float(params["pipeLength"]) / h))
+        if nx < 1 or abs(nx * h - float(params["pipeWidth"])) > 1e-9 or \
+                abs(ny * h - float(params["pipeLength"])) > 1e-9:
+            raise SettingError("setting 'cellSize': %s mm does not divide the pipe (%s x %s m)"
+                               % (value, params["pipeWidth"], params["pipeLength"]))
+        return {"nCellsX": nx, "nCellsY": ny, "note": "%d x %d cells of %g mm" % (nx, ny, v)}
+    raise SettingError(setting)  # pragma: no cover
+
+
+def apply_edits(case, edits, params_file="caseParameters"):
+    """Write the edits into the case; returns the caseParameters keys that
+    had to be appended."""
+    own = {k: v for k, v in edits.items() if ":" not in k and k != "note"}
+    appended = caseio.set_case_parameters(os.path.join(case, params_file), own)
+    by_file = {}
+    for k, v in edits.items():
+        if ":" in k:
+            f, key = k.split(":", 1)
+            by_file.setdefault(f, {})[key] = v
+    for f, upd in by_file.items():
+        path = os.path.join(case, f)
+        if not os.path.exists(path):
+            raise SettingError("%s: file not found (needed for %s)" % (path, ", ".join(upd)))
+        caseio.set_case_parameters(path, upd)
+    return appended
+
+
+def reference_value(setting, values):
+    if setting in FINER:
+        return FINER[setting](values, key=float)
+    ref = REFERENCE[setting]
+    return ref if ref in values else values[0]
+
+
+# ------------------------------------------------------------------ cost
+_TIMING = re.compile(r"^Coupling timing .* wall ([0-9.eE+-]+) s(?:, cpu \(all ranks\) "
+                     r"([0-9.eE+-]+) s)?:", re.M)
+
+
+def solver_cost(case, solver="voidFractionPimpleFoam"):
+    """(cpu_s, wall_s) of the coupled loop from the coupling's timing report,
+    summed over the log segments (a restarted run keeps the earlier ones as
+    log.<solver>.<k>) and over the runs of a multi-run case (run-*/); cpu is
+    None when a log predates the cpu figure; None when no log reports."""
+    cpu = wall = 0.0
+    found, have_cpu = False, True
+    logs = (glob.glob(os.path.join(case, "log." + solver)) +
+            glob.glob(os.path.join(case, "log." + solver + ".[0-9]*")) +
+            glob.glob(os.path.join(case, "run-*", "log." + solver)))
+    for log in logs:
+        with open(log, errors="replace") as fh:
+            last = None
+            for m in _TIMING.finditer(fh.read()):
+                last = m
+        if last:
+            found = True
+            wall += float(last.group(1))
+            if last.group(2) is None:
+                have_cpu = False
+            else:
+                cpu += float(last.group(2))
+    if not found:
+        return None
+    return (cpu if have_cpu else None), wall
+
+
+# --------------------------------------------------------------- metrics
+def conveying_metrics(case):
+    """Steady flow rate (+SE), concentration profile and pressure drop from
+    the suite's post-processing (results/ of postprocess_case.py)."""
+    with open(os.path.join(case, "results", "summary.json")) as fh:
+        s = json.load(fh)
+    ss = s.get("steady_state", {})
+    phi = []
+    with open(os.path.join(case, "results", "concentration_profile.csv")) as fh:
+        rows = [l for l in fh if not l.startswith("#")]
+    for r in csv.DictReader(rows):
+        phi.append(float(r["phi"]))
+    return {"flowRate": ss.get("mean"), "flowRateSE": ss.get("se"),
+            "profile": phi, "pressureDrop": s.get("pressure", {}).get("dp_inlet_outlet")}
+
+
+def settling_metrics(case):
+    """Terminal velocity and history from DEM/post/velocity.dat (t, v)."""
+    files = sorted(glob.glob(os.path.join(case, "run-*", "DEM", "post", "velocity.dat")))
+    path = files[0] if files else os.path.join(case, "DEM", "post", "velocity.dat")
+    t, v = [], []
+    with open(path) as fh:
+        for line in fh:
+            p = line.split()
+            if len(p) >= 2 and not line.startswith("#"):
+                try:
+                    t.append(float(p[0]))
+                    v.append(float(p[-1]))
+                except ValueError:
+                    pass
+    return {"terminalVelocity": v[-1] if v else None, "history": (t, v)}
+
+
+def fluidized_metrics(case):
+    """Mean bed porosity from the checker's results/metrics.json."""
+    files = sorted(glob.glob(os.path.join(case, "run-*", "results", "metrics.json")))
+    with open(files[0] if files else os.path.join(case, "results", "metrics.json")) as fh:
+        m = json.load(fh)
+    return {"porosity": m.get("porosity")}
+
+
+SCENES = {"conveying": conveying_metrics, "settling": settling_metrics,
+          "fluidizedBed": fluidized_metrics}
+
+
+def _rel(a, b):
+    if a is None or b is None or b == 0:
+        return None
+    return abs(float(a) - float(b)) / abs(float(b))
+
+
+def errors(scene, m, ref):
+    """Errors of metrics m against the reference metrics ref."""
+    if scene == "conveying":
+        e = {"flowRateError": _rel(m["flowRate"], ref["flowRate"]),
+             "pressureDropError": _rel(m["pressureDrop"], ref["pressureDrop"])}
+        if m["profile"] and len(m["profile"]) == len(ref["profile"]):
+            num = sum((a - b) ** 2 for a, b in zip(m["profile"], ref["profile"]))
+            den = sum(b ** 2 for b in ref["profile"])
+            e["profileError"] = math.sqrt(num / den) if den > 0 else None
+        else:
+            e["profileError"] = None
+        se = [x for x in (m.get("flowRateSE"), ref.get("flowRateSE")) if x is not None]
+        if se and ref["flowRate"]:
+            e["flowRateNoise"] = math.sqrt(sum(x * x for x in se)) / abs(ref["flowRate"])
+        return e
+    if scene == "settling":
+        e = {"terminalVelocityError": _rel(m["terminalVelocity"], ref["terminalVelocity"])}
+        (t, v), (tr, vr) = m["history"], ref["history"]
+        if t and tr and ref["terminalVelocity"]:
+            import numpy as np
+            lo, hi = max(t[0], tr[0]), min(t[-1], tr[-1])
+            tt = np.linspace(lo, hi, 200)
+            d = np.interp(tt, t, v) - np.interp(tt, tr, vr)
+            e["historyError"] = float(np.max(np.abs(d)) / abs(ref["terminalVelocity"]))
+        return e
+    if scene == "fluidizedBed":
+        return {"porosityError": _rel(m["porosity"], ref["porosity"])}
+    raise SettingError("unknown scene '%s'; valid scenes: %s" % (scene, ", ".join(SCENES)))
+
+
+ERROR_KEYS = {"conveying": ["flowRateError", "profileError", "pressureDropError",
+                            "flowRateNoise"],
+              "settling": ["terminalVelocityError", "historyError"],
+              "fluidizedBed": ["porosityError"]}
+PRIMARY = {"conveying": "flowRateError", "settling": "terminalVelocityError",
+           "fluidizedBed": "porosityError"}
+
+
+def pareto(rows, cost="cpu", err=None):
+    """Names of the rows on the cost/error Pareto front (no other row is
+    both cheaper and at least as accurate)."""
+    pts = [(r[cost], r[err], r["value"]) for r in rows
+           if r.get(cost) is not None and r.get(err) is not None]
+    front = []
+    for c, e, v in pts:
+        if not any((c2 <= c and e2 <= e) and (c2 < c or e2 < e) for c2, e2, _ in pts):
+            front.append(v)
+    return front
+
+
+def cheapest_within(rows, limits, cost="cpu"):
+    """The cheapest row whose errors are all under their limits
+    ({error_key: limit}); None when no row qualifies."""
+    ok = [r for r in rows if r.get(cost) is not None and
+          all(r.get(k) is not None and r[k] <= lim for k, lim in limits.items())]
+    return min(ok, key=lambda r: r[cost]) if ok else None
+
+
+# ---------------------------------------------------------------- tables
+def collect(rundir, scene, setting, values, ref, edits, limits):
+    """One row per value: status, numerics note, cost, metrics, errors
+    against the reference; the cheapest value within the limits and the
+    Pareto front flagged."""
+    status = {}
+    spath = os.path.join(rundir, "sweep_status.csv")
+    if os.path.exists(spath):
+        with open(spath, newline="") as fh:
+            status = {r["case"]: r for r in csv.DictReader(fh)}
+    from .sweeprun import case_name
+    metrics, rows = {}, []
+    for v in values:
+        name = case_name([(setting, v)])
+        case = os.path.join(rundir, name)
+        st = status.get(name, {})
+        row = {"value": v, "case": name, "status": st.get("status", "missing"),
+               "note": edits[v].get("note", ""), "reference": v == ref}
+        cost = solver_cost(case) if os.path.isdir(case) else None
+        row["cpu"], row["wall"] = cost if cost else (None, None)
+        if row["cpu"] is None and row["wall"] is not None:
+            row["cpu_is_wall"] = True
+            row["cpu"] = row["wall"]
+        if row["status"] == "done":
+            try:
+                metrics[v] = SCENES[scene](case)
+            except (OSError, ValueError, KeyError) as e:
+                row["status"] = "no results (%s)" % e
+        rows.append(row)
+    if ref in metrics:
+        for row in rows:
+            m = metrics.get(row["value"])
+            if m is None:
+                continue
+            row.update(errors(scene, m, metrics[ref]))
+            for k in ("flowRate", "flowRateSE", "pressureDrop", "terminalVelocity",
+                      "porosity"):
+                if k in m:
+                    row[k] = m[k]
+        refcpu = next((r["cpu"] for r in rows if r["reference"]), None)
+        for row in rows:
+            if refcpu and row.get("cpu"):
+                row["speedup"] = refcpu / row["cpu"]
+        front = pareto([r for r in rows if r["value"] in metrics], err=PRIMARY[scene])
+        best = cheapest_within([r for r in rows if r["value"] in metrics], limits)
+        for row in rows:
+            row["pareto"] = row["value"] in front
+            row["chosen"] = best is not None and row["value"] == best["value"]
+    return rows
+
+
+def _f(x, fmt="%.4g"):
+    return "" if x is None else (fmt % x if isinstance(x, float) else str(x))
+
+
+def write_outputs(rundir, scene, setting, rows, ref, limits):
+    keys = ["value", "note", "status", "cpu", "wall", "speedup"] + \
+        [k for k in ("flowRate", "flowRateSE", "pressureDrop", "terminalVelocity", "porosity")
+         if any(k in r for r in rows)] + ERROR_KEYS[scene] + ["pareto", "chosen"]
+    base = os.path.join(rundir, "trade_" + setting)
+    with open(base + ".csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys)
+        for r in rows:
+            w.writerow([_f(r.get(k), "%.6g") for k in keys])
+    lim = ", ".join("%s <= %g %%" % (k, 100 * v) for k, v in limits.items())
+    lines = ["# Trade study: %s (%s scene), reference %s" % (setting, scene, ref), "",
+             "Cost: CPU s of the coupled loop%s. Errors relative to the reference run. "
+             "Chosen: the cheapest value with %s." % (
+                 " (wall s where the log has no CPU figure)"
+                 if any(r.get("cpu_is_wall") for r in rows) else "", lim), ""]
+    head = ["value", "numerics", "status", "cost (s)", "speedup"] + \
+        [k.replace("Error", " err %").replace("Noise", " noise %") for k in ERROR_KEYS[scene]] + \
+        ["Pareto", "chosen"]
+    lines.append("| " + " | ".join(head) + " |")
+    lines.append("|" + "---|" * len(head))
+    for r in rows:
+        cells = [r["value"] + (" (ref)" if r["reference"] else ""), r["note"], r["status"],
+                 _f(r.get("cpu"), "%.1f"), _f(r.get("speedup"), "%.2f")]
+        cells += [_f(None if r.get(k) is None else 100 * r[k], "%.2f") for k in ERROR_KEYS[scene]]
+        cells += ["yes" if r.get("pareto") else "", "**yes**" if r.get("chosen") else ""]
+        lines.append("| " + " | ".join(cells) + " |")
+    with open(base + ".md", "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    pts = [r for r in rows if r.get("cpu") and r.get(PRIMARY[scene]) is not None]
+    if pts:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        for k, mk in zip(ERROR_KEYS[scene][:3], "osd"):
+            if k.endswith("Noise"):
+                continue
+            xs = [r["cpu"] for r in pts if r.get(k) is not None]
+            ys = [max(100 * r[k], 1e-3) for r in pts if r.get(k) is not None]
+            if xs:
+                ax.scatter(xs, ys, marker=mk, label=k)
+        front = sorted((r["cpu"], max(100 * r[PRIMARY[scene]], 1e-3)) for r in pts
+                       if r.get("pareto"))
+        if front:
+            ax.plot(*zip(*front), "k--", lw=0.8, label="Pareto front (%s)" % PRIMARY[scene])
+        for r in pts:
+            ax.annotate(r["value"], (r["cpu"], max(100 * r[PRIMARY[scene]], 1e-3)),
+                        textcoords="offset points", xytext=(4, 4), fontsize=8)
+        for k, v in limits.items():
+            ax.axhline(100 * v, color="grey", lw=0.6, ls=":")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("cost: CPU s of the coupled run")
+        ax.set_ylabel("error against reference (%)")
+        ax.set_title("%s: %s (ref %s)" % (scene, setting, ref), fontsize=10)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(base + ".png", dpi=120)
+        plt.close(fig)
+    return {"csv": base + ".csv", "md": base + ".md", "png": base + ".png"}

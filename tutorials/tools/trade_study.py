@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""Speed/accuracy trade study of one numerical setting (issue: measure the
+speed/accuracy trade). Runs the template case once per value (through the
+sweep runner: resumable, -j cases at once), then measures each run's cost
+(CPU s of the coupled loop) and its errors against the reference run (the
+finest value, or --reference), and writes into the run directory:
+
+  trade_<setting>.csv   value, what it means for the numerics, cost, errors
+  trade_<setting>.md    the same as a table, Pareto front and the cheapest
+                        value within the limits (--limit) marked
+  trade_<setting>.png   cost versus error, Pareto front drawn
+
+Settings and error metrics: see granularpost/tradestudy.py.
+
+Examples (vertical conveying, alpha 0.16, 14 m/s, 4 s of flow):
+  trade_study.py --template tutorials/pneumaticConveying/verticalPipe \\
+      --scene conveying --run-dir runs/trade/demStep --setting demStep \\
+      --values 5,10,20,50,100,200 --set endTime=4 -j 2
+  trade_study.py ... --setting voidFraction --values centre,neighbourhood,divided
+  trade_study.py --template tutorials/validation/settlingSphere --scene settling \\
+      --params-file caseParameters.air --command "./Allrun air" \\
+      --setting demPerFluid --values 1,5,10,50 --run-dir runs/trade/settling
+Re-running the same command resumes; --collect-only only rebuilds the
+tables from finished runs.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from granularpost import caseio, sweeprun, tradestudy as T  # noqa: E402
+
+
+def parse_limits(specs, scene):
+    out = {}
+    for s in specs:
+        k, _, v = s.partition("=")
+        if k not in T.ERROR_KEYS[scene] or not v:
+            raise T.SettingError("--limit %r: expected ERROR=FRACTION with ERROR one of %s"
+                                 % (s, ", ".join(T.ERROR_KEYS[scene])))
+        out[k] = float(v)
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--template", required=True)
+    ap.add_argument("--scene", required=True, choices=sorted(T.SCENES))
+    ap.add_argument("--setting", required=True, choices=T.SETTINGS)
+    ap.add_argument("--values", required=True, help="comma-separated values of the setting")
+    ap.add_argument("--reference", help="the reference value (default: the finest)")
+    ap.add_argument("--run-dir", required=True)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="fixed caseParameters edit for every run (repeat)")
+    ap.add_argument("--params-file", default="caseParameters")
+    ap.add_argument("--command", default="./Allrun")
+    ap.add_argument("--limit", action="append", default=[], metavar="ERROR=FRACTION",
+                    help="accuracy limit for choosing the cheapest value "
+                         "(default conveying: flowRateError=0.02 profileError=0.05)")
+    ap.add_argument("-j", "--jobs", type=int, default=1)
+    ap.add_argument("--collect-only", action="store_true")
+    a = ap.parse_args(argv)
+
+    # the cases' Allrun find the suite through GF_ROOT
+    os.environ.setdefault("GF_ROOT", os.path.abspath(os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..")))
+    values = [v.strip() for v in a.values.split(",") if v.strip()]
+    try:
+        params = caseio.read_case_parameters(os.path.join(a.template, a.params_file),
+                                             defaults=False)
+        fixed = dict(kv.split("=", 1) for kv in a.set)
+        params.update({k: caseio._convert(v) for k, v in fixed.items()})
+        ref = a.reference or T.reference_value(a.setting, values)
+        if ref not in values:
+            raise T.SettingError("--reference %s is not one of --values" % ref)
+        pfile = os.path.join(a.template, a.params_file)
+        edits = {v: T.edits_for(a.setting, v, params, pfile) for v in values}
+        limits = parse_limits(a.limit, a.scene) if a.limit else \
+            ({"flowRateError": 0.02, "profileError": 0.05} if a.scene == "conveying"
+             else {T.PRIMARY[a.scene]: 0.02})
+    except (T.SettingError, OSError, ValueError) as e:
+        print("trade_study: %s" % e, file=sys.stderr)
+        return 2
+
+    def edit(dst, point):
+        v = dict(point)[a.setting]
+        e = dict(edits[v])
+        e.update(fixed)
+        return T.apply_edits(dst, e, a.params_file)
+
+    if not a.collect_only:
+        sw = sweeprun.Sweep(a.template, a.run_dir, [(a.setting, values)], jobs=a.jobs,
+                            command=a.command, edit=edit, params_file=a.params_file)
+        try:
+            summary = sw.run()
+        except KeyboardInterrupt:
+            print("[trade] interrupted; re-run the same command to resume", file=sys.stderr)
+            return 130
+        failed = [n for n, s in summary["run"] if s == "failed"]
+        if failed:
+            print("[trade] failed runs: %s (kept in %s)" % (", ".join(failed), a.run_dir))
+    rows = T.collect(a.run_dir, a.scene, a.setting, values, ref, edits, limits)
+    out = T.write_outputs(a.run_dir, a.scene, a.setting, rows, ref, limits)
+    print(open(out["md"]).read())
+    return 0 if all(r.get("status") == "done" for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
