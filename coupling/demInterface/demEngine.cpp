@@ -21,7 +21,8 @@
 
 namespace gfCoupling {
 
-demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
+demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args,
+                     bool registerPlugins)
     : lmp_(nullptr), fix_(nullptr), ranOnce_(false), ownsMpi_(false) {
   // A serial OpenFOAM run never initialises MPI; LIGGGHTS always needs it.
   int initialised = 0;
@@ -42,7 +43,8 @@ demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args)
   MPI_Comm_dup(comm, &comm_);
   lmp_ =
       new LAMMPS_NS::LAMMPS(static_cast<int>(store.size()), argv.data(), comm_);
-  gfPlugins::registerAll(lmp_);
+  if (registerPlugins)
+    gfPlugins::registerAll(lmp_);
   gfPlugins::registerFix<LAMMPS_NS::FixCoupleGranular>(lmp_, "couple/granular");
 }
 

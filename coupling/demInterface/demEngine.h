@@ -18,7 +18,10 @@ namespace gfCoupling {
 class demEngine {
 public:
   // args: extra liggghts command-line flags (e.g. -var name value).
-  demEngine(MPI_Comm comm, const std::vector<std::string> &args);
+  // registerPlugins false: the suite's LIGGGHTS styles are left out (the
+  // bare engine, for measuring what the styles cost)
+  demEngine(MPI_Comm comm, const std::vector<std::string> &args,
+            bool registerPlugins = true);
   ~demEngine();
 
   void file(const std::string &inputFile);

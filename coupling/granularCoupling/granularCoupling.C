@@ -1,4 +1,5 @@
 #include "granularCoupling.H"
+#include <ctime>
 #include "demEngine.h"
 #include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
@@ -27,12 +28,20 @@ Foam::scalar readPositive
     return v;
 }
 
+double processCpuSeconds()
+{
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+
 } // namespace
 
 
 void Foam::granular::granularCoupling::startTimer()
 {
     tick_ = std::chrono::steady_clock::now();
+    cpuTick_ = processCpuSeconds();
 }
 
 void Foam::granular::granularCoupling::stopTimer(stage s)
@@ -40,6 +49,9 @@ void Foam::granular::granularCoupling::stopTimer(stage s)
     const auto now = std::chrono::steady_clock::now();
     timers_[s] += std::chrono::duration<double>(now - tick_).count();
     tick_ = now;
+    const double cpuNow = processCpuSeconds();
+    cpuTimers_[s] += cpuNow - cpuTick_;
+    cpuTick_ = cpuNow;
 }
 
 
@@ -95,7 +107,9 @@ Foam::granular::granularCoupling::granularCoupling
     maxCourant_(5),
     overlapSeen_(0),
     courantSeen_(0),
-    timers_(NSTAGE, Zero)
+    timers_(NSTAGE, Zero),
+    cpuTimers_(NSTAGE, Zero),
+    cpuTick_(0)
 {
     wallStart_ = std::chrono::steady_clock::now();
 
@@ -222,7 +236,15 @@ Foam::granular::granularCoupling::granularCoupling
         );
     }
 
-    dem_.reset(new gfCoupling::demEngine(MPI_COMM_WORLD, args));
+    // demPlugins no: the bare engine without the suite's LIGGGHTS styles
+    // (tests/bench/modelCost.sh measures what registering them costs)
+    dem_.reset
+    (
+        new gfCoupling::demEngine
+        (
+            MPI_COMM_WORLD, args, dict_.lookupOrDefault<Switch>("demPlugins", true)
+        )
+    );
     startTimer();
     dem_->file(demInput);
     dem_->enableCoupling();
@@ -775,10 +797,13 @@ void Foam::granular::granularCoupling::report() const
         << " s:" << nl;
     scalar total = 0;
     forAll(t, s) total += t[s];
+    scalarList c(cpuTimers_);
+    forAll(c, s) reduce(c[s], maxOp<scalar>());
     forAll(t, s)
     {
         Info<< "    " << stageNames[s] << ": " << t[s] << " s ("
-            << 100*t[s]/max(total, VSMALL) << " %)" << nl;
+            << 100*t[s]/max(total, VSMALL) << " %), cpu " << c[s] << " s"
+            << nl;
     }
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;

@@ -112,6 +112,10 @@ private:
     // Timers [s]
     enum stage { DEM, LOCATE, VOIDFRACTION, FORCES, FLUID, EXCHANGE, NSTAGE };
     scalarList timers_;
+    // CPU time per stage as well: the wall split is inflated by whatever
+    // else shares the cores, the CPU split is not (benchmarks under load)
+    scalarList cpuTimers_;
+    double cpuTick_;
     std::chrono::steady_clock::time_point tick_;
     std::chrono::steady_clock::time_point wallStart_;
     void startTimer();

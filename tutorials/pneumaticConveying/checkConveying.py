@@ -2,7 +2,7 @@
 particle, holds no NaN/Inf, and (with gas on) the solids move with the gas:
 mean axial velocity positive; and the void fraction the fluid sees holds
 the particles' volume (sum of (1 - eps) V over the cells of the latest
-written time equals N V_p to 1e-6; the fields are written with 10
+written time equals the summed volume of the last dump's spheres to 1e-6; the fields are written with 10
 digits). Prints the figures."""
 import glob
 import math
@@ -21,16 +21,17 @@ def last_dump(case):
     return max(files, key=lambda f: int(re.findall(r"dump\.(\d+)\.txt", f)[0]))
 
 
-def solid_volume_error(case, par, n):
+def solid_volume_error(case, par, v_particles):
     """Relative gap between the fluid's solid volume and the particles'
-    volume at the latest written time (None before the first write)."""
+    volume v_particles at the latest written time (None before the first
+    write)."""
     t = foamio.latest_time(case)
     if t == "0":
         return None
     nc = int(par["nCellsX"]) * int(par["nCellsY"])
     d = par["d"]
     vcell = par["pipeWidth"] * par["pipeLength"] * d / nc
-    return foamio.solid_volume_gap(os.path.join(case, t), nc, vcell, n * math.pi * d ** 3 / 6)
+    return foamio.solid_volume_gap(os.path.join(case, t), nc, vcell, v_particles)
 
 
 def main(case):
@@ -50,7 +51,9 @@ def main(case):
     print(f"checkConveying: {os.path.basename(f)}: {len(rows)} particles "
           f"(expected {n_expect}), non-finite values {bad}, mean axial "
           f"velocity {va:.4f} m/s, solids flux {flux:.5f} kg/s")
-    cons = solid_volume_error(case, par, n_expect)
+    # the particles' own radii (column 9): sizes change when a scene breaks
+    # particles
+    cons = solid_volume_error(case, par, sum(4 / 3 * math.pi * r[8] ** 3 for r in rows))
     if cons is not None:
         print(f"checkConveying: solid volume seen by the fluid vs particles {cons:.1e} "
               f"(target 1e-6)")

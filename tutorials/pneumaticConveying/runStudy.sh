@@ -16,15 +16,10 @@ cd "${0%/*}" || exit 1
 here=$PWD
 export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/bashrc"
-jobs=$(nproc); runs="${GF_RUNS:-$(cd ../../.. && pwd)/runs}"
-while getopts "j:d:" o; do
-    case $o in
-        j) jobs=$OPTARG ;;
-        d) runs=$OPTARG ;;
-        *) echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2 ;;
-    esac
-done
-shift $((OPTIND - 1))
+. "$GF_ROOT/etc/caseFunctions"
+gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}" "$@" ||
+    { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
+jobs=$gfJobs; runs=$gfRuns; set -- "${gfArgs[@]}"
 stages="${*:-vertical hysteresis friction restitution horizontal timestep post}"
 mkdir -p "$runs" results
 tools="$GF_ROOT/tutorials/tools"

@@ -6,6 +6,7 @@ volume: sum over cells of (1 - eps) V equals N V_p at every written time
 (to the 10 digits the fields are written with); a model that does not
 (eq. 11 taken as a gather next to walls) makes the column's flux pulse."""
 import glob
+import json
 import math
 import os
 import re
@@ -69,6 +70,10 @@ def main(runs):
         mu = rho * p["nuF"]
         us = p["Us"]
         eps, sd, n = bed_porosity(run, p)
+        # for the trade-study tool (tutorials/tools/trade_study.py)
+        os.makedirs(os.path.join(run, "results"), exist_ok=True)
+        with open(os.path.join(run, "results", "metrics.json"), "w") as fh:
+            json.dump({"porosity": eps, "porositySD": sd, "nDumps": n}, fh)
         e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu)
         e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu)
         e_wrong = ref.bed_porosity_drag_only(us, d, rp, rho, mu)

@@ -1,0 +1,56 @@
+#!/bin/bash
+# The speed/accuracy study (issue: measure the speed/accuracy trade,
+# sections 1-2): every numerical setting of tutorials/tools/trade_study.py
+# on the vertical conveying scene (SPEC 7 A, alpha 0.16, 14 m/s, 5 s of gas
+# flow after the 0.5 s settling), and the coupling interval and void
+# fraction on the settling sphere and the fluidized bed. Each stage writes
+# trade_<setting>.{csv,md,png} into its run directory; 'post' copies the
+# tables and plots into results/ next to this script.
+#
+# Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
+#   stages: demStep stiffness demPerFluid courant voidFraction coupling
+#           cellSize settling fluidizedBed post   (default: all)
+#   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
+#   resumes: finished runs are kept, an interrupted run continues from its
+#   last write.
+cd "${0%/*}" || exit 1
+export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
+. "$GF_ROOT/etc/bashrc"
+. "$GF_ROOT/etc/caseFunctions"
+gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
+    { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed post"
+stages="${gfArgs[*]:-$all}"
+trade() { "$GF_PYTHON" "$GF_ROOT/tutorials/tools/trade_study.py" -j "$gfJobs" "$@"; }
+V="--template $GF_ROOT/tutorials/pneumaticConveying/verticalPipe --scene conveying"
+B="--set nParticles=1000 --set Ugas=14 --set endTime=5"
+for s in $stages; do
+    case $s in
+    demStep) trade $V $B --run-dir "$gfRuns/demStep" --setting demStep --values 5,10,20,50,100,200 ;;
+    stiffness) trade $V $B --run-dir "$gfRuns/stiffness" --setting stiffness --values 1e3,5e3,1e4,1e5 ;;
+    demPerFluid) trade $V $B --run-dir "$gfRuns/demPerFluid" --setting demPerFluid --values 5,10,20,40 ;;
+    courant) trade $V $B --run-dir "$gfRuns/courant" --setting courant --values 0.1,0.2,0.35,0.7 ;;
+    voidFraction)
+        trade $V $B --run-dir "$gfRuns/voidFraction" --setting voidFraction \
+            --values centre,neighbourhood,divided ;;
+    coupling) trade $V $B --run-dir "$gfRuns/coupling" --setting coupling --values implicit,explicit ;;
+    cellSize) trade $V $B --run-dir "$gfRuns/cellSize" --setting cellSize --values 2,4,8 ;;
+    settling)
+        trade --template "$GF_ROOT/tutorials/validation/settlingSphere" --scene settling \
+            --params-file caseParameters.air --command "./Allrun air" \
+            --run-dir "$gfRuns/settling_air_demPerFluid" --setting demPerFluid --values 1,2,5,10,20,50 ;;
+    fluidizedBed)
+        trade --template "$GF_ROOT/tutorials/validation/fluidizedBed" --scene fluidizedBed \
+            --command "./Allrun B:no:0.03" --run-dir "$gfRuns/fluidizedBed_demPerFluid" \
+            --setting demPerFluid --values 5,10,20,40 ;;
+    post)
+        mkdir -p results
+        for f in "$gfRuns"/*/trade_*.{csv,md,png}; do
+            [ -f "$f" ] && cp "$f" "results/$(basename "$(dirname "$f")")_$(basename "$f")"
+        done
+        ls results ;;
+    *)
+        echo "runTradeStudy.sh: unknown stage '$s' (allowed: $all)" >&2
+        exit 2 ;;
+    esac
+done
