@@ -246,7 +246,6 @@ def check_pipe(case, p, opt, out):
         out.append("  FAIL: a run-time guard tripped")
         ok = False
     frames = caseio.load_frames(case)
-    n0 = len(frames[0].data) if hasattr(frames[0], "data") else None
     vmax, fin, counts = 0.0, True, set()
     for fr in frames:
         v = np.column_stack([fr.col("vx"), fr.col("vy"), fr.col("vz")])

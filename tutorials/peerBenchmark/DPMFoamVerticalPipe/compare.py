@@ -14,7 +14,6 @@ dumps, or the first DPMFoam parcel escaping), at most endTime. Cost: the
 suite's coupling report (wall and CPU of the whole solver run) and DPMFoam's
 final ExecutionTime (CPU) / ClockTime (wall).
 """
-import glob
 import math
 import os
 import re
@@ -125,7 +124,6 @@ def main(argv):
     ref_wall = series[dpm][5][0]
     print("  %-24s %10s %10s %12s %14s %12s" % ("run", "wall s", "cpu s", "DPMFoam/it", "mean Q kg/s",
                                                   "Q at end"))
-    qref = None
     rows = []
     for name, (tt, qq, nn, ff, te, (wall, cpu)) in series.items():
         sel = (tt > 0) & (tt <= tw + 1e-9)
