@@ -179,6 +179,25 @@ class TestPressure(_util.TmpDirCase):
         self.assertEqual(len(pr3["x"]), 10)
         np.testing.assert_allclose(pr3["p"][0], 250 * (1 - pr3["x"]), rtol=1e-3)
 
+    def test_every_step_average(self):
+        # a fieldAverage result at the latest time: pMean = 100 (1 - x) and
+        # pPrime2Mean = (30 x)^2, kinematic; the snapshots carry a different
+        # profile, so the two averages must come out apart
+        g = geom_of("y")
+        C = S.write_fluid(self.tmp, g, [1, 2], lambda x, t: 999.0 * x * t)
+        ax = C[:, g.axis]
+        caseio.write_foam_field(os.path.join(self.tmp, "2", "pMean"), "pMean",
+                                100.0 * (1 - ax) / 1.205)
+        caseio.write_foam_field(os.path.join(self.tmp, "2", "pPrime2Mean"), "pPrime2Mean",
+                                (30.0 * ax) ** 2 / 1.205 ** 2)
+        pr = profiles.pressure_along_pipe(self.tmp, g, rho=1.205)
+        np.testing.assert_allclose(pr["p_step_mean"], 100 * (1 - pr["x"]), rtol=1e-8)
+        np.testing.assert_allclose(pr["p_step_rms"], 30 * pr["x"], rtol=1e-8)
+        np.testing.assert_allclose(pr["p_mean"], 1.5 * 999 * pr["x"], rtol=1e-8)
+        # without the fieldAverage fields: None
+        os.remove(os.path.join(self.tmp, "2", "pMean"))
+        self.assertIsNone(profiles.pressure_along_pipe(self.tmp, g)["p_step_mean"])
+
 
 if __name__ == "__main__":
     import unittest

@@ -137,12 +137,20 @@ def pressure_step(case, outdir=None, t_start=None, rho=1.205, kinematic=True, fi
         pass
     pr = profiles.pressure_along_pipe(case.path, case.geom, field=field, rho=rho,
                                       kinematic=kinematic, tmin=t_start, n_bins=n_bins)
-    cols = ["x", "p_mean"] + ["p_t%g" % t for t in pr["times"]]
-    rows = [[x, pm] + list(pr["p"][:, k]) for k, (x, pm) in enumerate(zip(pr["x"], pr["p_mean"]))]
+    step = pr.get("p_step_mean") is not None
+    cols = ["x", "p_mean"] + (["p_step_mean", "p_step_rms"] if step else []) + \
+        ["p_t%g" % t for t in pr["times"]]
+    rows = []
+    for k, (x, pm) in enumerate(zip(pr["x"], pr["p_mean"])):
+        extra = [pr["p_step_mean"][k], pr["p_step_rms"][k] if pr["p_step_rms"] is not None
+                 else float("nan")] if step else []
+        rows.append([x, pm] + extra + list(pr["p"][:, k]))
     plots.write_csv(os.path.join(out, "pressure_along_pipe.csv"), cols, rows,
                     header_comment="cross-section mean pressure (Pa) versus axial position "
-                    "(m); p_mean averaged over times %s" % ", ".join(
-                        "%g" % t for t in pr["averaged_times"]))
+                    "(m); p_mean averaged over the written times %s%s" % (", ".join(
+                        "%g" % t for t in pr["averaged_times"]),
+                        "; p_step_mean/p_step_rms: mean and rms fluctuation over every "
+                        "fluid step from pAverageFrom (fieldAverage)" if step else ""))
     plots.plot_pressure(pr, os.path.join(out, "pressure_along_pipe.png"))
     return pr
 
@@ -190,9 +198,15 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
     log("concentration profile: %d frames from t = %.4g s" % (prof["n_frames"], prof["t_first"]))
     try:
         pr = pressure_step(case, out, t_start=t_dev, rho=rho, kinematic=kinematic)
-        dp = float(pr["p_mean"][0] - pr["p_mean"][-1])
-        summary["pressure"] = {"times": len(pr["times"]), "dp_inlet_outlet": dp}
-        log("pressure: %d time directories, mean drop %.4g Pa" % (len(pr["times"]), dp))
+        # the every-step average when the case has it: the written
+        # snapshots alone fluctuate by far more than the drop
+        src = "p_step_mean" if pr.get("p_step_mean") is not None else "p_mean"
+        dp = float(pr[src][0] - pr[src][-1])
+        summary["pressure"] = {"times": len(pr["times"]), "dp_inlet_outlet": dp,
+                               "dp_from": "every fluid step" if src == "p_step_mean"
+                               else "written times"}
+        log("pressure: %d time directories, mean drop %.4g Pa (%s)"
+            % (len(pr["times"]), dp, summary["pressure"]["dp_from"]))
     except (FileNotFoundError, ValueError) as e:
         summary["pressure"] = {"skipped": str(e)}
         log("pressure: skipped (%s)" % e)

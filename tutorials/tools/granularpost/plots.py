@@ -121,13 +121,23 @@ def plot_flow_rate(series, steady, path, title=""):
 
 def plot_pressure(pr, path, title="", max_lines=8):
     fig, ax = plt.subplots(figsize=(6, 4))
-    times = pr["times"]
-    sel = np.unique(np.linspace(0, len(times) - 1, min(max_lines, len(times))).astype(int))
-    cmap = plt.get_cmap("viridis")
-    for k, i in enumerate(sel):
-        ax.plot(pr["x"], pr["p"][i], lw=0.8, color=cmap(k / max(1, len(sel) - 1)),
-                label="t = %g s" % times[i])
-    ax.plot(pr["x"], pr["p_mean"], "k-", lw=2, label="time average")
+    if pr.get("p_step_mean") is not None:
+        # every-step average with its rms band; the snapshots fluctuate by
+        # far more than the mean drop and would hide it
+        ax.plot(pr["x"], pr["p_step_mean"], "k-", lw=2, label="mean over every fluid step")
+        if pr.get("p_step_rms") is not None:
+            ax.fill_between(pr["x"], pr["p_step_mean"] - pr["p_step_rms"],
+                            pr["p_step_mean"] + pr["p_step_rms"], color="0.8",
+                            label="+- rms fluctuation")
+        ax.plot(pr["x"], pr["p_mean"], "b--", lw=1, label="mean of the written times")
+    else:
+        times = pr["times"]
+        sel = np.unique(np.linspace(0, len(times) - 1, min(max_lines, len(times))).astype(int))
+        cmap = plt.get_cmap("viridis")
+        for k, i in enumerate(sel):
+            ax.plot(pr["x"], pr["p"][i], lw=0.8, color=cmap(k / max(1, len(sel) - 1)),
+                    label="t = %g s" % times[i])
+        ax.plot(pr["x"], pr["p_mean"], "k-", lw=2, label="time average")
     ax.set_xlabel("axial position (m)")
     ax.set_ylabel("cross-section mean pressure (Pa)")
     ax.legend(fontsize=7)

@@ -195,7 +195,10 @@ def pressure_along_pipe(case, geom, field="p", rho=1.205, kinematic=True,
     """Cross-section averaged pressure versus axial position.
 
     Returns dict: x (axial positions), times, p (times x positions, Pa), and
-    p_mean (time-average over times >= tmin).  kinematic=True multiplies the
+    p_mean (time-average over times >= tmin); p_step_mean and p_step_rms
+    (mean and rms fluctuation over every fluid step, from the fieldAverage
+    fields <field>Mean/<field>Prime2Mean of the latest time; None without
+    them).  kinematic=True multiplies the
     field by rho (p/rho -> Pa).  n_bins: average in n_bins axial bins instead
     of by unique cell-centre coordinates (for non-uniform meshes)."""
     times = [(t, d) for t, d in caseio.foam_time_dirs(case)
@@ -206,13 +209,8 @@ def pressure_along_pipe(case, geom, field="p", rho=1.205, kinematic=True,
     rows = []
     tlist = []
     xs = None
-    for t, d in times:
-        if C is None or os.path.exists(os.path.join(d, "C")):
-            C = read_cell_centres(case, d)
-        p = caseio.read_foam_field(os.path.join(d, field), ncells=len(C))
-        if p.ndim > 1:
-            raise ValueError("%s is not a scalar field" % field)
-        pa = p * rho if kinematic else p
+
+    def section_means(values):
         ax = C[:, geom.axis]
         if n_bins:
             lo, hi = ax.min(), ax.max()
@@ -222,14 +220,35 @@ def pressure_along_pipe(case, geom, field="p", rho=1.205, kinematic=True,
             with np.errstate(invalid="ignore", divide="ignore"):
                 # position of a bin: mean axial coordinate of its cells
                 x = np.bincount(idx, weights=ax, minlength=n_bins) / cnt
-                pm = np.bincount(idx, weights=pa, minlength=n_bins) / cnt
-        else:
-            x, pm, _ = axial_average(pa, ax)
+                pm = np.bincount(idx, weights=values, minlength=n_bins) / cnt
+            return x, pm
+        x, pm, _ = axial_average(values, ax)
+        return x, pm
+
+    scale = rho if kinematic else 1.0
+    for t, d in times:
+        if C is None or os.path.exists(os.path.join(d, "C")):
+            C = read_cell_centres(case, d)
+        p = caseio.read_foam_field(os.path.join(d, field), ncells=len(C))
+        if p.ndim > 1:
+            raise ValueError("%s is not a scalar field" % field)
+        x, pm = section_means(p * scale)
         if xs is not None and len(x) != len(xs):
             raise ValueError("mesh changed between time directories")
         xs = x
         rows.append(pm)
         tlist.append(t)
+    # the average over every fluid step (fieldAverage function object of the
+    # conveying cases: <field>Mean, <field>Prime2Mean at the latest time)
+    step_mean = step_rms = None
+    last = times[-1][1]
+    if os.path.exists(os.path.join(last, field + "Mean")):
+        pmn = caseio.read_foam_field(os.path.join(last, field + "Mean"), ncells=len(C))
+        _, step_mean = section_means(pmn * scale)
+        p2 = os.path.join(last, field + "Prime2Mean")
+        if os.path.exists(p2):
+            var = caseio.read_foam_field(p2, ncells=len(C)) * scale ** 2
+            _, step_rms = section_means(np.sqrt(np.maximum(var, 0.0)))
     P = np.array(rows)
     tarr = np.array(tlist)
     sel = np.ones(len(tarr), dtype=bool)
@@ -240,4 +259,4 @@ def pressure_along_pipe(case, geom, field="p", rho=1.205, kinematic=True,
     if not sel.any():
         sel[:] = True
     return {"x": xs, "times": tarr, "p": P, "p_mean": P[sel].mean(axis=0),
-            "averaged_times": tarr[sel]}
+            "averaged_times": tarr[sel], "p_step_mean": step_mean, "p_step_rms": step_rms}
