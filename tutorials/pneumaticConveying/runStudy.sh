@@ -11,7 +11,7 @@
 #   departure from the study's 1e-7 s that these cases make. Every stage resumes: points already
 #   done are skipped, an interrupted point restarts from its last write.
 #   RUNDIR (default $GF_RUNS or ../../../runs) holds the cases, outside the
-#   repository; about 8 min of one core per 10 s point of 1000 particles.
+#   repository; about 12 min of one core per 10 s point of 1000 particles.
 cd "${0%/*}" || exit 1
 here=$PWD
 export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
