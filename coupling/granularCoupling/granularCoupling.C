@@ -657,7 +657,66 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     }
     Ksl_.correctBoundaryConditions();
     fExpl_.correctBoundaryConditions();
+    if (!implicit_ && nCoupling_ == 0)
+    {
+        checkExplicitStep();
+    }
     stopTimer(FORCES);
+}
+
+
+void Foam::granular::granularCoupling::checkExplicitStep() const
+{
+    // Explicit coupling advances the gas's relaxation towards the particles,
+    // du/dt = -(K/eps)(u - v) with K = sum(beta)/(rho V), by forward Euler:
+    // linearly stable for dt K/eps < 2, but beyond 1 the update overshoots
+    // the particles' velocity, and with the drag growing with slip that
+    // diverges: the vertical pipe at dt K/eps = 1.96 tripped the Courant
+    // guard within 8 steps. Refused beyond 1, warned beyond 0.5; checked on
+    // the first coupling step, where a packed bed at rest meets the inlet
+    // gas (the largest slip of the run).
+    const scalarField& V = mesh_.V().field();
+    scalarField K(V.size(), Zero);
+    forAll(here_.x, k)
+    {
+        if (here_.owned[k])
+        {
+            K[here_.cell[k]] += beta_[k]/(rho_*V[here_.cell[k]]);
+        }
+    }
+    scalar rate = 0;
+    forAll(K, c)
+    {
+        rate = max(rate, K[c]/max(eps_[c], SMALL));
+    }
+    reduce(rate, maxOp<scalar>());
+    if (rate <= 0)
+    {
+        return;
+    }
+    const scalar dt = mesh_.time().deltaTValue();
+    Info<< "Coupling: explicit momentum coupling, gas relaxation rate "
+        << rate << " 1/s, dt*rate = " << dt*rate << endl;
+    if (dt*rate > 1)
+    {
+        FatalErrorInFunction
+            << "explicit momentum coupling is unstable at this fluid step: "
+            << "the gas relaxes towards the particles at " << rate
+            << " 1/s (sum of drag coefficients over rho V eps, densest cell), "
+            << "so the explicit update needs dt < 1/rate = " << 1/rate
+            << " s; deltaT is " << dt << " s." << nl
+            << "    Set deltaT to " << 0.5/rate << " s or less, or "
+            << "momentumCoupling implicit (constant/couplingProperties)."
+            << exit(FatalError);
+    }
+    if (dt*rate > 0.5)
+    {
+        WarningInFunction
+            << "explicit momentum coupling: dt*rate = " << dt*rate
+            << " > 0.5, close to the limit 1 where the gas overshoots the "
+            << "particles' velocity; deltaT below " << 0.5/rate
+            << " s keeps the margin" << endl;
+    }
 }
 
 

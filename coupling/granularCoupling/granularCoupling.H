@@ -118,6 +118,8 @@ private:
     double cpuTick_;
     std::chrono::steady_clock::time_point tick_;
     std::chrono::steady_clock::time_point wallStart_;
+    // Refuses an explicit coupling step beyond its stable limit
+    void checkExplicitStep() const;
     void startTimer();
     void stopTimer(stage s);
 

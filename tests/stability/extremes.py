@@ -109,6 +109,11 @@ GROUPS = {
         # t_c/2: beyond the suite's limit t_c/3 -> refused before any step
         ("tc2", BOX, dict(UNDRIVEN, endTime=0.01, **box_dt(2, 2)),
          {"expect_refusal": r"t_c/2\b.*refuses dt > t_c/3 = [0-9.e-]+ s.*Set the DEM timestep"}),
+        # explicit momentum coupling at the conveying step: the gas relaxes
+        # towards the packed bed faster than forward Euler can follow
+        ("explicit", PIPE, dict(Ugas=14, settleTime=0.05, endTime=0.01, writeInterval=0.01),
+         {"coupling": {"momentumCoupling": "explicit"},
+          "expect_refusal": r"explicit momentum coupling is unstable .* needs dt < 1/rate = [0-9.e-]+ s.*momentumCoupling implicit"}),
     ],
 }
 
@@ -124,6 +129,9 @@ def prepare(work, name, template, edits, opt):
                     ignore=shutil.ignore_patterns("run", "run-*", "log.*", "results"))
     caseio.set_case_parameters(os.path.join(case, "caseParameters"),
                                {k: v for k, v in edits.items()})
+    if opt.get("coupling"):
+        caseio.set_case_parameters(os.path.join(case, "constant", "couplingProperties"),
+                                   opt["coupling"])
     dem = os.path.join(case, "DEM", "in.liggghts")
     txt = open(dem).read()
     if opt.get("lattice"):
@@ -267,7 +275,7 @@ def check_refusal(case, opt, out):
     flat = " ".join(log.split())
     m = re.search(opt["expect_refusal"], flat)
     run = os.path.join(case, "run")
-    written = [t for t, _ in caseio.foam_time_dirs(run)] if os.path.isdir(run) else []
+    written = [t for t, _ in caseio.foam_time_dirs(run if os.path.isdir(run) else case)]
     out.append("  solver refused: %s; message: %s; time directories written: %s"
                % ("yes" if "FOAM FATAL ERROR" in log else "NO",
                   m.group(0)[:160] if m else "MISSING", written))
