@@ -139,7 +139,7 @@ double demEngine::totalMass() const {
   return mall;
 }
 
-double demEngine::maxOverlap(long &id, double xyz[3]) const {
+double demEngine::maxOverlap(long *id, double *xyz) const {
   struct {
     double value;
     int rank;
@@ -174,12 +174,14 @@ double demEngine::maxOverlap(long &id, double xyz[3]) const {
     }
   }
   MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, lmp_->world);
-  // the owner of the largest overlap tells everyone which particle it is
-  double buf[4] = {static_cast<double>(locId), locX[0], locX[1], locX[2]};
-  MPI_Bcast(buf, 4, MPI_DOUBLE, glob.rank, lmp_->world);
-  id = static_cast<long>(buf[0]);
-  for (int k = 0; k < 3; ++k)
-    xyz[k] = buf[k + 1];
+  if (id && xyz) {
+    // the owner of the largest overlap tells everyone which particle it is
+    double buf[4] = {static_cast<double>(locId), locX[0], locX[1], locX[2]};
+    MPI_Bcast(buf, 4, MPI_DOUBLE, glob.rank, lmp_->world);
+    *id = static_cast<long>(buf[0]);
+    for (int k = 0; k < 3; ++k)
+      xyz[k] = buf[k + 1];
+  }
   return glob.value;
 }
 

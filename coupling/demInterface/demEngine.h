@@ -56,8 +56,10 @@ public:
 
   // Largest particle-particle overlap over all ranks, as a fraction of the
   // smaller radius, from the pair style's neighbour list (the pairs the
-  // contact model sees). id/xyz: one particle of that pair. 0 if none.
-  double maxOverlap(long &id, double xyz[3]) const;
+  // contact model sees); 0 if none. With id/xyz (every rank alike) one
+  // particle of that pair is broadcast too: the guard asks for it only
+  // when it trips, so a normal step costs one reduction.
+  double maxOverlap(long *id = nullptr, double *xyz = nullptr) const;
 
   // Shortest undamped linear-spring contact time pi sqrt(m_eff / k_n) over
   // the particle type pairs (m_eff = m/2 of the lightest particle), from

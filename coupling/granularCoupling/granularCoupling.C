@@ -526,12 +526,13 @@ void Foam::granular::granularCoupling::checkDEM()
           + " s; check that the DEM walls enclose the mesh"
         );
     }
-    long id = 0;
-    double xyz[3];
-    const scalar ov = dem_->maxOverlap(id, xyz);
+    const scalar ov = dem_->maxOverlap();
     overlapSeen_ = max(overlapSeen_, ov);
     if (ov > maxOverlap_)
     {
+        long id = 0;
+        double xyz[3];
+        dem_->maxOverlap(&id, xyz);
         trip
         (
             "overlap " + Foam::name(ov) + " of the smaller radius above"

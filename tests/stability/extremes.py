@@ -34,16 +34,10 @@ import sys
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tutorials", "tools"))
 import numpy as np  # noqa: E402
-from granularpost import caseio  # noqa: E402
+from granularpost import caseio, tradestudy  # noqa: E402
 
 BOX = os.path.join(ROOT, "tutorials", "validation", "momentumBox")
 PIPE = os.path.join(ROOT, "tutorials", "pneumaticConveying", "verticalPipe")
-
-
-def tc_of(p):
-    """t_c = pi sqrt(m_eff/kn), m_eff = m/2 (the coupling's start-up check)."""
-    m = p["rhoP"] * math.pi / 6 * p["d"] ** 3
-    return math.pi * math.sqrt(0.5 * m / p["kn"])
 
 
 BOX_P = caseio.read_case_parameters(os.path.join(BOX, "caseParameters"), defaults=False)
@@ -53,13 +47,13 @@ def box_dt(frac, n, kn=None):
     """dtFluid and nDem for a DEM step of t_c/frac with n DEM steps per
     fluid step (box case)."""
     p = dict(BOX_P, kn=kn or BOX_P["kn"])
-    return {"dtFluid": "%.12g" % (n * tc_of(p) / frac), "nDem": n}
+    return {"dtFluid": "%.12g" % (n * tradestudy.contact_time(p) / frac), "nDem": n}
 
 
-def kn_dt(kn, frac=20.0):
-    p = dict(BOX_P, kn=kn)
-    n = int(math.ceil(float(BOX_P["dtFluid"]) / (tc_of(p) / frac)))
-    return {"kn": "%g" % kn, "nDem": n}
+def kn_dt(kn, frac=20):
+    """Stiffness kn with the DEM step at t_c/frac of that stiffness."""
+    e = tradestudy.edits_for("demStep", str(frac), dict(BOX_P, kn=kn))
+    return {"kn": "%g" % kn, "nDem": e["nDem"]}
 
 
 # in air the particles' drag relaxation (seconds) is far longer than the run,

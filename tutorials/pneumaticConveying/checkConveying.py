@@ -1,10 +1,11 @@
 """Self-check of a conveying run: the last particle dump keeps every
 particle, holds no NaN/Inf, and (with gas on) the solids move with the gas:
-mean axial velocity positive; and, unless a cell sits at the void-fraction
-model's floor (which clips the solid by design), the void fraction the fluid sees holds
-the particles' volume (sum of (1 - eps) V over the cells of the latest
-written time equals the summed volume of the last dump's spheres to 1e-6; the fields are written with 10
-digits). Prints the figures."""
+mean axial velocity positive; and the void fraction the fluid sees holds
+the particles' volume: sum of (1 - eps) V over the cells of the latest
+written time equals the summed volume of the last dump's spheres to 1e-6
+(the fields are written with 10 digits). Where cells sit at the
+void-fraction model's floor, which clips the solid by design, only "no
+more than the particles" is asserted. Prints the figures."""
 import glob
 import math
 import os
@@ -31,28 +32,18 @@ def porosity_floor(case):
     return float(m.group(1)) if m else 0.1
 
 
-def cells_at_floor(case, par):
-    """Cells whose void fraction sits at the model's floor at the latest
-    written time: there the fluid holds less solid than the particles by
-    design (the floor clips eps), so conservation is not asserted."""
-    t = foamio.latest_time(case)
-    nc = int(par["nCellsX"]) * int(par["nCellsY"])
-    eps = foamio.read_internal(os.path.join(case, t, "voidfraction"), nc)
-    floor = porosity_floor(case)
-    return sum(1 for e in eps if e <= floor + 1e-9), floor
-
-
-def solid_volume_error(case, par, v_particles):
-    """Relative gap between the fluid's solid volume and the particles'
-    volume v_particles at the latest written time (None before the first
-    write)."""
+def solid_volume_balance(case, par, v_particles):
+    """(signed relative gap between the fluid's solid volume and the
+    particles' volume v_particles, cells at the void-fraction floor, the
+    floor) at the latest written time; None before the first write."""
     t = foamio.latest_time(case)
     if t == "0":
         return None
     nc = int(par["nCellsX"]) * int(par["nCellsY"])
-    d = par["d"]
-    vcell = par["pipeWidth"] * par["pipeLength"] * d / nc
-    return foamio.solid_volume_gap(os.path.join(case, t), nc, vcell, v_particles)
+    vcell = par["pipeWidth"] * par["pipeLength"] * par["d"] / nc
+    floor = porosity_floor(case)
+    b = foamio.solid_volume_balance(os.path.join(case, t), nc, vcell, v_particles, floor)
+    return None if b is None else (b[0], b[1], floor)
 
 
 def main(case):
@@ -74,17 +65,21 @@ def main(case):
           f"velocity {va:.4f} m/s, solids flux {flux:.5f} kg/s")
     # the particles' own radii (column 9): sizes change when a scene breaks
     # particles
-    cons = solid_volume_error(case, par, sum(4 / 3 * math.pi * r[8] ** 3 for r in rows))
-    ok_cons = cons is None or cons < 1e-6
-    if cons is not None:
-        nfloor, floor = cells_at_floor(case, par)
-        note = ""
+    bal = solid_volume_balance(case, par, sum(4 / 3 * math.pi * r[8] ** 3 for r in rows))
+    ok_cons = True
+    if bal is not None:
+        gap, nfloor, floor = bal
         if nfloor:
+            # the floor only removes solid: the fluid may see less, never more
+            ok_cons = gap < 1e-6
             note = (f"; {nfloor} cells at the porosity floor {floor:g}, which clips the "
-                    f"solid there by design: not asserted")
-            ok_cons = True
-        print(f"checkConveying: solid volume seen by the fluid vs particles {cons:.1e} "
-              f"(target 1e-6){note}")
+                    f"solid there by design: asserted only that the fluid sees no more "
+                    f"than the particles")
+        else:
+            ok_cons = abs(gap) < 1e-6
+            note = ""
+        print(f"checkConveying: solid volume seen by the fluid vs particles {gap:+.1e} "
+              f"(target |gap| < 1e-6){note}")
     return 0 if (len(rows) == n_expect and bad == 0 and va > 0 and ok_cons) else 1
 
 

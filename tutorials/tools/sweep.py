@@ -13,21 +13,13 @@ Example:
 """
 import argparse
 import os
-import signal
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from granularpost import sweeprun  # noqa: E402
 
 
-def _sigterm(signum, frame):
-    raise KeyboardInterrupt
-
-
 def main(argv=None):
-    # the cases' Allrun find the suite through GF_ROOT
-    os.environ.setdefault("GF_ROOT", os.path.abspath(os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--template", required=False, help="template case directory")
@@ -61,14 +53,11 @@ def main(argv=None):
             for p in sweeprun.grid(sets):
                 print(sweeprun.case_name(p, a.prefix))
             return 0
-        signal.signal(signal.SIGTERM, _sigterm)
         sw = sweeprun.Sweep(a.template, a.run_dir, sets, jobs=a.jobs, prefix=a.prefix,
                             command=a.command, skip_failed=a.skip_failed, clean=a.clean,
                             timeout=a.timeout)
-        try:
-            summ = sw.run()
-        except KeyboardInterrupt:
-            print("[sweep] interrupted; re-run the same command to resume", file=sys.stderr)
+        summ = sweeprun.run_until_interrupted(sw)
+        if summ is None:
             return 130
         failed = [n for n, s in summ["run"] if s == "failed"]
         print("[sweep] finished: %d run, %d skipped (done), %d failed%s"

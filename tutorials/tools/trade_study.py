@@ -62,9 +62,6 @@ def main(argv=None):
     ap.add_argument("--collect-only", action="store_true")
     a = ap.parse_args(argv)
 
-    # the cases' Allrun find the suite through GF_ROOT
-    os.environ.setdefault("GF_ROOT", os.path.abspath(os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     values = [v.strip() for v in a.values.split(",") if v.strip()]
     try:
         params = caseio.read_case_parameters(os.path.join(a.template, a.params_file),
@@ -92,10 +89,8 @@ def main(argv=None):
     if not a.collect_only:
         sw = sweeprun.Sweep(a.template, a.run_dir, [(a.setting, values)], jobs=a.jobs,
                             command=a.command, edit=edit, params_file=a.params_file)
-        try:
-            summary = sw.run()
-        except KeyboardInterrupt:
-            print("[trade] interrupted; re-run the same command to resume", file=sys.stderr)
+        summary = sweeprun.run_until_interrupted(sw, "trade")
+        if summary is None:
             return 130
         failed = [n for n, s in summary["run"] if s == "failed"]
         if failed:

@@ -27,43 +27,31 @@ Foam::granular::voidFractionModels::neighbourhood::neighbourhood
 {}
 
 
-Foam::tmp<Foam::volScalarField>
-Foam::granular::voidFractionModels::neighbourhood::blockField
+template<class Type>
+Foam::tmp<Foam::Field<Type>>
+Foam::granular::voidFractionModels::neighbourhood::blockSum
 (
-    const scalarField& v
+    const Field<Type>& v
 ) const
 {
     // Wall faces in the block carry their cell's value (zeroGradient): a
     // mirror layer, so a block next to a wall holds as many entries as
     // one inside. Processor faces are filled by the stencil's own map.
-    tmp<volScalarField> tf
+    GeometricField<Type, fvPatchField, volMesh> f
     (
-        new volScalarField
-        (
-            IOobject("blockField", mesh_.time().timeName(), mesh_),
-            mesh_,
-            dimensionedScalar(dimless, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
+        IOobject("blockField", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensioned<Type>(dimless, Zero),
+        zeroGradientFvPatchField<Type>::typeName
     );
-    tf.ref().primitiveFieldRef() = v;
-    tf.ref().correctBoundaryConditions();
-    return tf;
-}
-
-
-Foam::tmp<Foam::scalarField>
-Foam::granular::voidFractionModels::neighbourhood::blockSum
-(
-    const scalarField& v
-) const
-{
+    f.primitiveFieldRef() = v;
+    f.correctBoundaryConditions();
     const extendedCentredCellToCellStencil& stencil =
         centredCPCCellToCellStencilObject::New(mesh_);
-    List<List<scalar>> data;
-    stencil.collectData(blockField(v)(), data);
-    tmp<scalarField> ts(new scalarField(v.size()));
-    scalarField& s = ts.ref();
+    List<List<Type>> data;
+    stencil.collectData(f, data);
+    tmp<Field<Type>> ts(new Field<Type>(v.size()));
+    Field<Type>& s = ts.ref();
     forAll(s, celli)
     {
         s[celli] = sum(data[celli]);
@@ -85,7 +73,7 @@ void Foam::granular::voidFractionModels::neighbourhood::balance() const
     label iter = 0;
     for (; iter < 500 && res > tolerance_; ++iter)
     {
-        const scalarField s(blockSum(V*d));
+        const scalarField s(blockSum<scalar>(V*d));
         res = returnReduce(gMax(mag(d*s - 1)), maxOp<scalar>());
         d = sqrt(d/s);
     }
@@ -112,7 +100,7 @@ void Foam::granular::voidFractionModels::neighbourhood::porosity
         balance();
     }
     const scalarField& d = d_();
-    eps.primitiveFieldRef() = 1 - d*blockSum(d*Vs);
+    eps.primitiveFieldRef() = 1 - d*blockSum<scalar>(d*Vs);
 }
 
 
@@ -126,15 +114,12 @@ Foam::granular::voidFractionModels::neighbourhood::particleAverage
     {
         balance();
     }
-    // G_k = sum_c W_ck f_c = d_k sum_c M_kc V_c d_c f_c (M symmetric)
+    // G_k = sum_c W_ck f_c = d_k sum_c M_kc V_c d_c f_c (M symmetric); one
+    // stencil exchange for the whole vector
     const scalarField& d = d_();
-    const scalarField Vd(mesh_.V().field()*d);
     tmp<volVectorField> tg(new volVectorField(tf()));
-    vectorField& g = tg.ref().primitiveFieldRef();
-    for (direction i = 0; i < vector::nComponents; ++i)
-    {
-        g.replace(i, d*blockSum(Vd*tf().primitiveField().component(i)));
-    }
+    tg.ref().primitiveFieldRef() =
+        d*blockSum<vector>(mesh_.V().field()*d*tf().primitiveField());
     tg.ref().correctBoundaryConditions();
     tf.clear();
     return tg;

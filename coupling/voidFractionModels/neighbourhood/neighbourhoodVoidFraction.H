@@ -43,10 +43,9 @@ class neighbourhood : public centre
     //- Balanced block weights d (built on first use; the mesh is static)
     mutable autoPtr<scalarField> d_;
 
-    tmp<volScalarField> blockField(const scalarField& v) const;
-
     //- Sum of v over each cell's block, mirror entries included
-    tmp<scalarField> blockSum(const scalarField& v) const;
+    template<class Type>
+    tmp<Field<Type>> blockSum(const Field<Type>& v) const;
 
     void balance() const;
 

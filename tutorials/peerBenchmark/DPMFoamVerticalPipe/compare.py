@@ -22,7 +22,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import numpy as np  # noqa: E402
-from granularpost import caseio  # noqa: E402
+from granularpost import caseio, tradestudy  # noqa: E402
 
 
 def write_positions(suite_run, out):
@@ -52,12 +52,6 @@ def suite_series(run, p):
         if texit is None and (y + r).max() >= L:
             texit = fr.time
     return np.array(t), np.array(q), np.array(n), fin, texit
-
-
-def suite_cost(run):
-    txt = open(os.path.join(run, "log.voidFractionPimpleFoam"), errors="replace").read()
-    m = re.findall(r"coupling steps, wall ([0-9.eE+-]+) s, cpu \(all ranks\) ([0-9.eE+-]+) s", txt)
-    return (float(m[-1][0]), float(m[-1][1])) if m else (None, None)
 
 
 def read_vector_list(path):
@@ -109,7 +103,7 @@ def main(argv):
     series = {}
     for s in suites:
         t, q, n, fin, texit = suite_series(s, p)
-        wall, cpu = suite_cost(s)
+        cpu, wall = tradestudy.solver_cost(s) or (None, None)
         series[s] = (t, q, n, fin, texit, (wall, cpu))
     t, q, n, fin, texit, cost, sub = dpm_series(dpm, p)
     series[dpm] = (t, q, n, fin, texit, cost)

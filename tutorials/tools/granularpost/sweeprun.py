@@ -31,6 +31,7 @@ import shlex
 import shutil
 import signal
 import subprocess
+import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -38,6 +39,8 @@ from concurrent.futures import ThreadPoolExecutor
 from . import caseio
 
 STATUS_FILE = "sweep_status.csv"
+SUITE_ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                          "..", "..", ".."))
 MARKER = ".sweep_done"
 BASE_COLUMNS = ["case", "status", "returncode", "wall_time", "start", "end"]
 
@@ -270,6 +273,8 @@ class Sweep(object):
 
     def run(self):
         os.makedirs(self.rundir, exist_ok=True)
+        # the cases' Allrun find the suite through GF_ROOT
+        os.environ.setdefault("GF_ROOT", SUITE_ROOT)
         # validation checkers import their shared references from ../common
         common = os.path.join(os.path.dirname(self.template), "common")
         if os.path.isdir(common):
@@ -315,6 +320,21 @@ class Sweep(object):
             raise
         pool.shutdown(wait=True)
         return summary
+
+
+def run_until_interrupted(sweep, tag="sweep"):
+    """sweep.run() with SIGTERM taken as an interrupt like Ctrl-C (the
+    running cases are stopped and stay resumable); None when interrupted."""
+    def _term(signum, frame):
+        raise KeyboardInterrupt
+    old = signal.signal(signal.SIGTERM, _term)
+    try:
+        return sweep.run()
+    except KeyboardInterrupt:
+        print("[%s] interrupted; re-run the same command to resume" % tag, file=sys.stderr)
+        return None
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 def collect(rundir, out_csv=None, post=True, log=print):

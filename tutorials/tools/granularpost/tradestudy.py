@@ -182,10 +182,13 @@ def solver_cost(case, solver="voidFractionPimpleFoam"):
             glob.glob(os.path.join(case, "log." + solver + ".[0-9]*")) +
             glob.glob(os.path.join(case, "run-*", "log." + solver)))
     for log in logs:
-        with open(log, errors="replace") as fh:
-            last = None
-            for m in _TIMING.finditer(fh.read()):
-                last = m
+        # the report closes the log, which runs to many MB over a 10 s case
+        with open(log, "rb") as fh:
+            fh.seek(max(0, os.path.getsize(log) - 65536))
+            tail = fh.read().decode(errors="replace")
+        last = None
+        for m in _TIMING.finditer(tail):
+            last = m
         if last:
             found = True
             wall += float(last.group(1))

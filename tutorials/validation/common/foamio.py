@@ -48,12 +48,22 @@ def read_internal(path, ncells=None):
     return [tuple(map(float, v.split())) for v in vecs]
 
 
-def solid_volume_gap(time_dir, ncells, vcell, v_particles):
-    """Relative gap between the solid volume the fluid sees in a written
-    time (sum of (1 - eps) V over cells of equal volume vcell) and the
-    particles' volume; None when the time holds no voidfraction."""
+def solid_volume_balance(time_dir, ncells, vcell, v_particles, floor=None):
+    """(signed relative gap, cells at the floor) between the solid volume
+    the fluid sees in a written time (sum of (1 - eps) V over cells of equal
+    volume vcell) and the particles' volume: the gap is positive when the
+    fluid sees more solid; cells counted at eps <= floor (0 without a
+    floor). None when the time holds no voidfraction."""
     path = os.path.join(time_dir, "voidfraction")
     if not os.path.isfile(path):
         return None
     eps = read_internal(path, ncells)
-    return abs(sum(1 - e for e in eps) * vcell - v_particles) / v_particles
+    gap = (sum(1 - e for e in eps) * vcell - v_particles) / v_particles
+    nfloor = 0 if floor is None else sum(1 for e in eps if e <= floor + 1e-9)
+    return gap, nfloor
+
+
+def solid_volume_gap(time_dir, ncells, vcell, v_particles):
+    """|relative gap| of solid_volume_balance; None without voidfraction."""
+    b = solid_volume_balance(time_dir, ncells, vcell, v_particles)
+    return None if b is None else abs(b[0])
