@@ -50,3 +50,7 @@ set_tests_properties(validation_fluidizedBed validation_parallelConsistency
 gf_case_test(tutorial_horizontalPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/horizontalPipe
              settleTime=0.05 endTime=0.02 writeInterval=0.01)
+add_test(NAME validation_periodicNeighbourhood
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/periodicNeighbourhood.sh ${GF_WORK}/validation_periodicNeighbourhood)
+set_tests_properties(validation_periodicNeighbourhood PROPERTIES LABELS validation TIMEOUT 600
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")

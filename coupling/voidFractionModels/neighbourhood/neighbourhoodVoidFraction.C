@@ -1,6 +1,8 @@
 #include "neighbourhoodVoidFraction.H"
 #include "addToRunTimeSelectionTable.H"
-#include "centredCPCCellToCellStencilObject.H"
+#include "CPCCellToCellStencil.H"
+#include "extendedCellToFaceStencil.H"
+#include "coupledPolyPatch.H"
 #include "zeroGradientFvPatchFields.H"
 
 namespace Foam
@@ -23,8 +25,30 @@ Foam::granular::voidFractionModels::neighbourhood::neighbourhood
 :
     centre(mesh, coeffs),
     tolerance_(coeffs.lookupOrDefault<scalar>("balanceTolerance", 1e-13)),
-    d_()
+    d_(),
+    block_(),
+    map_()
 {}
+
+
+void Foam::granular::voidFractionModels::neighbourhood::buildBlocks() const
+{
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (pp.coupled() && !refCast<const coupledPolyPatch>(pp).parallel())
+        {
+            FatalErrorInFunction
+                << "voidFractionModel neighbourhood: patch " << pp.name()
+                << " is a rotational coupled patch; the block average would"
+                << " need to rotate vectors. Valid: processor and"
+                << " translational cyclic patches" << exit(FatalError);
+        }
+    }
+    const CPCCellToCellStencil stencil(mesh_);
+    block_.reset(new labelListList(stencil));
+    List<Map<label>> compactMap(Pstream::nProcs());
+    map_.reset(new mapDistribute(stencil.globalNumbering(), block_(), compactMap));
+}
 
 
 template<class Type>
@@ -36,7 +60,8 @@ Foam::granular::voidFractionModels::neighbourhood::blockSum
 {
     // Wall faces in the block carry their cell's value (zeroGradient): a
     // mirror layer, so a block next to a wall holds as many entries as
-    // one inside. Processor faces are filled by the stencil's own map.
+    // one inside. Coupled faces are not block entries: the map brings the
+    // cells behind them.
     GeometricField<Type, fvPatchField, volMesh> f
     (
         IOobject("blockField", mesh_.time().timeName(), mesh_),
@@ -46,10 +71,12 @@ Foam::granular::voidFractionModels::neighbourhood::blockSum
     );
     f.primitiveFieldRef() = v;
     f.correctBoundaryConditions();
-    const extendedCentredCellToCellStencil& stencil =
-        centredCPCCellToCellStencilObject::New(mesh_);
+    if (!map_.valid())
+    {
+        buildBlocks();
+    }
     List<List<Type>> data;
-    stencil.collectData(f, data);
+    extendedCellToFaceStencil::collectData(map_(), block_(), f, data);
     tmp<Field<Type>> ts(new Field<Type>(v.size()));
     Field<Type>& s = ts.ref();
     forAll(s, celli)

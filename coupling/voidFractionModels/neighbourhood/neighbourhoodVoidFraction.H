@@ -19,8 +19,11 @@ Description
     cell into the interior changes the total solid volume the fluid sees,
     and in a liquid bed that drove the whole column's flux through
     spurious pressure pulses (eq. 3 with d/dt of total eps not zero).
-    The block crosses processor boundaries through OpenFOAM's
-    cell-point-cell stencil.
+    The block crosses processor boundaries and translational cyclic patches
+    through OpenFOAM's cell-point-cell stencil (a periodic liquid bed needs
+    the latter); its distribute map is built here because OpenFOAM's
+    extended-stencil wrapper refuses any transforming coupled patch.
+    Rotational cyclics are refused: a vector would need rotating.
     Entries (neighbourhoodCoeffs): minVoidFraction, balanceTolerance (1e-13).
 \*---------------------------------------------------------------------------*/
 
@@ -28,6 +31,7 @@ Description
 #define granularNeighbourhoodVoidFraction_H
 
 #include "centreVoidFraction.H"
+#include "mapDistribute.H"
 
 namespace Foam
 {
@@ -42,6 +46,14 @@ class neighbourhood : public centre
 
     //- Balanced block weights d (built on first use; the mesh is static)
     mutable autoPtr<scalarField> d_;
+
+    //- Each cell's block in compact (local + received) addressing
+    mutable autoPtr<labelListList> block_;
+
+    //- Brings the block entries of other ranks
+    mutable autoPtr<mapDistribute> map_;
+
+    void buildBlocks() const;
 
     //- Sum of v over each cell's block, mirror entries included
     template<class Type>
