@@ -127,8 +127,12 @@ def main(rundir, out):
             print("collectStudy: %s: no results yet (%s)" % (stage, src))
             continue
         # points still pending or running are left out until they finish
-        table[stage] = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
-        write_rows(os.path.join(out, "%s_sweep.csv" % stage), table[stage])
+        rows = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
+        if not rows:
+            print("collectStudy: %s: no finished points yet" % stage)
+            continue
+        table[stage] = rows
+        write_rows(os.path.join(out, "%s_sweep.csv" % stage), rows)
     for fam in ("vertical", "horizontal"):
         if fam in table:
             tool("phase_diagram.py", os.path.join(out, "%s_sweep.csv" % fam),
