@@ -745,10 +745,10 @@ void Foam::granular::granularCoupling::evolve
     startTimer();
     const vectorField& Uc = U.primitiveField();
     const scalarField& V = mesh_.V().field();
-    tmp<volVectorField> tgradp;
+    vectorField gradpP;
     if (gradPForce_)
     {
-        tgradp = voidFraction_->particleAverage(fvc::grad(p));
+        voidFraction_->atParticles(here_, exchange_, fvc::grad(p), gradpP);
     }
 
     // Particle forces from the final fluid velocity; the fluid received
@@ -773,7 +773,7 @@ void Foam::granular::granularCoupling::evolve
         Fdrag += f;
         if (gradPForce_)
         {
-            fHere_[k] -= Vp*rho_*tgradp()[c];
+            fHere_[k] -= Vp*rho_*gradpP[k];
         }
         if (buoyancy_)
         {

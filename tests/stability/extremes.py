@@ -140,8 +140,8 @@ def prepare(work, name, template, edits, opt):
     return case
 
 
-def run_case(case):
-    r = subprocess.run(["bash", "./Allrun"], cwd=case, capture_output=True, text=True,
+def run_case(case, *args):
+    r = subprocess.run(["bash", "./Allrun", *args], cwd=case, capture_output=True, text=True,
                        env=dict(os.environ, GF_ROOT=ROOT, GF_RENDER="0"))
     with open(os.path.join(case, "log.Allrun"), "w") as fh:
         fh.write(r.stdout + r.stderr)
@@ -185,9 +185,9 @@ def check_fields(run):
 
 def check_box(case, p, opt, out):
     ok = True
-    rc, text = run_case(case)
+    rc, text = run_case(case, "run")  # pairing B only: the extremes vary the DEM
     verdict = "PASS: momentumBox" in text
-    m = re.search(r"momentumBox: .*", text)
+    m = re.search(r"momentumBox run .*", text)
     out.append("  budget: %s" % (m.group(0) if m else "no budget line"))
     if not verdict:
         out.append("  FAIL: momentum budget or drag exchange not closed (see log.Allrun)")

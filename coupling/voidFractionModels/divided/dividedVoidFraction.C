@@ -44,18 +44,18 @@ Foam::granular::voidFractionModels::divided::divided
     offsets_.transfer(pts);
 }
 
-void Foam::granular::voidFractionModels::divided::addSolidVolume
+template<class Op>
+void Foam::granular::voidFractionModels::divided::forEachShare
 (
     const granularParcels& parcels,
     const particleExchange& exchange,
-    scalarField& Vs
+    const Op& op
 ) const
 {
     const scalar share = 1.0/offsets_.size();
     forAll(parcels.x, k)
     {
         const scalar r = parcels.r[k];
-        const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
         const label home = parcels.cell[k];
         label hint = home;
         for (const vector& o : offsets_)
@@ -88,14 +88,69 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
             }
             if (c >= 0)
             {
-                Vs[c] += share*Vp;
+                op(k, c, share);
                 hint = c;
             }
             else if (parcels.owned[k] && !exchange.inOtherRank(p, 0))
             {
                 // outside the mesh (a wall overlap): keep the volume
-                Vs[home] += share*Vp;
+                op(k, home, share);
+            }
+            else
+            {
+                op(k, label(-1), share);
             }
         }
     }
+}
+
+
+void Foam::granular::voidFractionModels::divided::addSolidVolume
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    scalarField& Vs
+) const
+{
+    forEachShare
+    (
+        parcels,
+        exchange,
+        [&](label k, label c, scalar share)
+        {
+            if (c >= 0)
+            {
+                Vs[c] +=
+                    share*4.0/3.0*constant::mathematical::pi*pow3(parcels.r[k]);
+            }
+        }
+    );
+}
+
+
+void Foam::granular::voidFractionModels::divided::atParticles
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    const tmp<volVectorField>& tf,
+    vectorField& fp
+) const
+{
+    const vectorField& f = tf().primitiveField();
+    fp.setSize(parcels.size());
+    fp = vector::zero;
+    forEachShare
+    (
+        parcels,
+        exchange,
+        [&](label k, label c, scalar share)
+        {
+            const label home = parcels.cell[k];
+            if (parcels.owned[k] && home >= 0)
+            {
+                fp[k] += share*f[c >= 0 ? c : home];
+            }
+        }
+    );
+    tf.clear();
 }

@@ -7,7 +7,11 @@ Description
     cells it overlaps. The sphere is represented by the nPerAxis^3 lattice
     points of its bounding cube that lie inside it, each carrying an equal
     share of the volume (so the particle's total volume is kept exactly);
-    a point outside every cell is given to the centre's cell.
+    a point outside every cell is given to the centre's cell. A field is
+    read at a particle through the same shares (the transpose of the
+    spreading), so pairing A's -V_p grad p complements the fluid's
+    -eps grad p exactly; a share in another rank's cells reads the
+    particle's own cell there.
 
     Coeffs: nPerAxis 4 (32 points; 6 gives 136, 8 gives 280)
 \*---------------------------------------------------------------------------*/
@@ -29,6 +33,17 @@ class divided : public voidFractionModel
     //- Unit-sphere sample offsets
     List<vector> offsets_;
 
+    //- Calls op(k, cell, share) for every sample point of every parcel:
+    //  cell is the point's cell, its centre's cell when the point lies
+    //  past the mesh (a wall overlap), or -1 when it lies in another rank
+    template<class Op>
+    void forEachShare
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        const Op& op
+    ) const;
+
 public:
     TypeName("divided");
 
@@ -41,6 +56,14 @@ public:
         const granularParcels& parcels,
         const particleExchange& exchange,
         scalarField& Vs
+    ) const override;
+
+    void atParticles
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        const tmp<volVectorField>& f,
+        vectorField& fp
     ) const override;
 
     const List<vector>& offsets() const { return offsets_; }

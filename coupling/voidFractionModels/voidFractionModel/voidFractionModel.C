@@ -90,3 +90,21 @@ Foam::label Foam::granular::voidFractionModel::update
     }
     return returnReduce(nClip, sumOp<label>());
 }
+
+
+void Foam::granular::voidFractionModel::atParticles
+(
+    const granularParcels& parcels,
+    const particleExchange&,
+    const tmp<volVectorField>& f,
+    vectorField& fp
+) const
+{
+    const tmp<volVectorField> g(particleAverage(f));
+    fp.setSize(parcels.size());
+    forAll(fp, k)
+    {
+        const label c = parcels.cell[k];
+        fp[k] = parcels.owned[k] && c >= 0 ? g()[c] : vector::zero;
+    }
+}

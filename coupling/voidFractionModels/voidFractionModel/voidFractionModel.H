@@ -84,8 +84,9 @@ public:
     //- A cell field as the particles of each cell see it: the transpose of
     //  the volume spreading, so that summed over particles V_p f_p equals
     //  sum_c (1 - eps_c) V_c f_c. Pairing A's -V_p grad p then exactly
-    //  complements the fluid's -eps grad p (SPEC section 3). Centre and
-    //  divided take the particle's own cell.
+    //  complements the fluid's -eps grad p (SPEC section 3). Centre takes
+    //  the particle's own cell; models that spread per particle (divided)
+    //  override atParticles instead.
     virtual tmp<volVectorField> particleAverage
     (
         const tmp<volVectorField>& f
@@ -93,6 +94,16 @@ public:
     {
         return f;
     }
+
+    //- f as each owned parcel sees it (the transpose above); halo copies
+    //  get zero
+    virtual void atParticles
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        const tmp<volVectorField>& f,
+        vectorField& fp
+    ) const;
 
     scalar minVoidFraction() const { return minVoidFraction_; }
 };

@@ -6,12 +6,18 @@ buoyancy) and the fluid reaction Ff (= -drag). Velocity Verlet applies the
 force held in step n for N - 1/2 DEM steps and the last half kick in step
 n+1, so the particles' booked momentum is Pp + dt_dem Fp / 2. Then
     P*_n = Pf_n + Pp_n + dt_dem Fp_n / 2
-must grow by dt_f (M g + B) per step, B = Fp + Ff the buoyancy. The
-first coupling step is left out: LIGGGHTS's setup evaluates the first
-force before the first half kick, so that step applies it N full steps.
+must grow by dt_f (M g + B) per step, B = -rho_f V_s g the buoyancy on
+the particles (in pairing B it is Fp + Ff). Pairing A's -V_p grad p on the
+particles is not external: read through the transpose of the volume
+spreading it complements the fluid's -eps grad p, and the two sum to
+-sum_c V_c grad p_c = 0 over the periodic box; a particle reading its own
+cell only (with the divided spreading) leaves a residual. The first
+coupling step is left out: LIGGGHTS's setup evaluates the first force
+before the first half kick, so that step applies it N full steps.
 """
 import math
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
@@ -26,7 +32,8 @@ def main(run):
             open(os.path.join(run, "postProcessing", "coupling", "momentum_0.dat"))
             if not l.startswith("#")]
     n_part = rows[0][13]
-    m = n_part * p["rhoP"] * math.pi * p["d"] ** 3 / 6
+    vs = n_part * math.pi * p["d"] ** 3 / 6
+    m = vs * p["rhoP"]
     gm = float(p.get("gravity", 9.81))
     g = (0.0, 0.0, -gm)
     # Without gravity (the stability variants) the net impulse of a step is
@@ -46,7 +53,7 @@ def main(run):
         for k in range(3):
             star_b = pf[k] + pp[k] + 0.5 * dtd * fp[k]
             star_a = pfa[k] + ppa[k] + 0.5 * dtd * fpa[k]
-            ext = dtf * (m * g[k] + (fp[k] + ff[k]))
+            ext = dtf * (m - p["rhoF"] * vs) * g[k]
             # the step's external impulse (all zero at rest in still
             # fluid: then the change itself, which must be 0)
             scale = (dtf * m * gm if gm else content) or 1.0
@@ -58,7 +65,11 @@ def main(run):
     for line in open(logf):
         if "max relative mismatch" in line:
             mismatch = float(line.split()[-1])
-    print(f"momentumBox: {len(rows)} coupling steps, {int(n_part)} particles; "
+    cp = open(os.path.join(run, "constant", "couplingProperties")).read()
+    model = " ".join(re.search(r"^%s\s+(\w+);" % key, cp, re.M).group(1)
+                     if re.search(r"^%s\s+(\w+);" % key, cp, re.M) else "-"
+                     for key in ("modelType", "pressureGradientForce", "voidFractionModel"))
+    print(f"momentumBox {run} ({model}): {len(rows)} coupling steps, {int(n_part)} particles; "
           f"worst per-step budget error {worst_budget:.3e} of the step's "
           f"external impulse{'' if gm else ' (no gravity: of the momentum content)'} "
           f"(target 1e-10); drag exchange mismatch "
