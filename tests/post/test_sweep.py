@@ -166,6 +166,23 @@ class SweepTest(_util.TmpDirCase):
         # directory kept aside
         self.assertTrue(os.path.isdir(os.path.join(self.rundir, "nParticles500_Ugas18.old1")))
 
+    def test_collected_points_not_rerun(self):
+        # a results table from an earlier run directory (another machine):
+        # its done points are skipped, its failed or absent ones run
+        table = os.path.join(self.tmp, "earlier_sweep.csv")
+        with open(table, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=["case", "status", "flowRate"])
+            w.writeheader()
+            w.writerow({"case": "nParticles500_Ugas14", "status": "done", "flowRate": "0.05"})
+            w.writerow({"case": "nParticles500_Ugas18", "status": "failed", "flowRate": ""})
+        r = self.sweep("--collected", table, "--collected", os.path.join(self.tmp, "none.csv"))
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        starts = sorted(e[0] for e in self.log_entries("start"))
+        self.assertEqual(starts, ["nParticles1000_Ugas14", "nParticles1000_Ugas18",
+                                  "nParticles500_Ugas18"])
+        self.assertIn("1 collected earlier", r.stdout)
+        self.assertNotIn("nParticles500_Ugas14", self.status())
+
     def test_failed_points(self):
         flag = os.path.join(self.tmp, "fail")
         open(flag, "w").close()

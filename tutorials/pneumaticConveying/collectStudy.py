@@ -2,7 +2,9 @@
 the sweep tables, both phase diagrams, the hysteresis plot and plateau
 table, the friction and restitution sensitivity tables, a per-run table
 (wall time, time to steady state, steady flow rate) and the contact sheets
-of a few runs. Stages that have not run are reported and skipped.
+of a few runs. Stages that have not run are reported and skipped; points
+already in OUTDIR's tables and missing from RUNDIR are kept, so a study
+can be finished over several run directories.
 
 Usage: collectStudy.py RUNDIR OUTDIR"""
 import csv
@@ -123,11 +125,17 @@ def main(rundir, out):
             # fresh from the status table: a sweep still running has no
             # up-to-date results file of its own
             sweeprun.collect(os.path.join(rundir, stage), log=lambda *a: None)
-        if not os.path.exists(src):
-            print("collectStudy: %s: no results yet (%s)" % (stage, src))
-            continue
         # points still pending or running are left out until they finish
-        rows = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
+        rows = []
+        if os.path.exists(src):
+            rows = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
+        # points collected earlier (another run directory or machine) stay
+        # until this run directory has them too
+        kept = os.path.join(out, "%s_sweep.csv" % stage)
+        if os.path.exists(kept):
+            have = {r["case"] for r in rows}
+            rows += [r for r in rows_of(kept)
+                     if r.get("status") in ("done", "failed") and r["case"] not in have]
         if not rows:
             print("collectStudy: %s: no finished points yet" % stage)
             continue
@@ -149,8 +157,9 @@ def main(rundir, out):
             write_rows(path, table[par] + base)
             tool("sensitivity_table.py", path, "--param", par,
                  "-o", os.path.join(out, "sensitivity_%s" % par))
-    if "hysteresis" in table:
-        case = os.path.join(rundir, "hysteresis", table["hysteresis"][0]["case"])
+    case = os.path.join(rundir, "hysteresis", table["hysteresis"][0]["case"]) \
+        if "hysteresis" in table else ""
+    if case and os.path.isdir(case):
         tool("hysteresis_plot.py", case, "-o", os.path.join(out, "hysteresis.png"))
     # per-run cost and steady state
     runs = []

@@ -11,7 +11,8 @@
 #   departure from the study's 1e-7 s that these cases make. Every stage resumes: points already
 #   done are skipped, an interrupted point restarts from its last write.
 #   RUNDIR (default $GF_RUNS or ../../../runs) holds the cases, outside the
-#   repository; about 12 min of one core per 10 s point of 1000 particles.
+#   repository; points already collected into results/ are not run again
+#   (delete their rows to rerun them); about 12 min of one core per 10 s point of 1000 particles.
 cd "${0%/*}" || exit 1
 here=$PWD
 export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
@@ -23,7 +24,14 @@ jobs=$gfJobs; runs=$gfRuns; set -- "${gfArgs[@]}"
 stages="${*:-vertical hysteresis friction restitution horizontal timestep post}"
 mkdir -p "$runs" results
 tools="$GF_ROOT/tutorials/tools"
-sweep() { "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post "$@"; }
+# points already in results/<stage>_sweep.csv (collected from an earlier run
+# directory, possibly on another machine) are not run again
+sweep() {
+    local stage=$1
+    shift
+    "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post \
+        --collected "$here/results/${stage}_sweep.csv" "$@"
+}
 V="--template $here/verticalPipe"
 H="--template $here/horizontalPipe"
 # the base point of the hysteresis, sensitivity and time-step runs
@@ -32,21 +40,21 @@ B="--set nParticles=1000 --set Ugas=14"
 for s in $stages; do
     case $s in
     vertical)
-        sweep $V --run-dir "$runs/vertical" --set nParticles=500,1000,1500,2000 \
+        sweep vertical $V --run-dir "$runs/vertical" --set nParticles=500,1000,1500,2000 \
             --set Ugas=14,19,24 --set endTime=10 ;;
     hysteresis)
         # 3 s at 14 m/s to steady flow, then the steps of the issue
-        sweep $V --run-dir "$runs/hysteresis" $B --set rampStart=3.5 --set endTime=20 ;;
+        sweep hysteresis $V --run-dir "$runs/hysteresis" $B --set rampStart=3.5 --set endTime=20 ;;
     friction)
-        sweep $V --run-dir "$runs/friction" $B --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
+        sweep friction $V --run-dir "$runs/friction" $B --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
     restitution)
-        sweep $V --run-dir "$runs/restitution" $B --set restitution=0.1,0.2,0.3,1.0 \
+        sweep restitution $V --run-dir "$runs/restitution" $B --set restitution=0.1,0.2,0.3,1.0 \
             --set endTime=10 ;;
     horizontal)
-        sweep $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
+        sweep horizontal $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
             --set Ugas=10,20,30 --set endTime=10 ;;
     timestep)
-        sweep $V --run-dir "$runs/timestep" $B --set nDem=100 --set endTime=10 ;;
+        sweep timestep $V --run-dir "$runs/timestep" $B --set nDem=100 --set endTime=10 ;;
     post)
         "$GF_PYTHON" "$here/collectStudy.py" "$runs" results ;;
     *)

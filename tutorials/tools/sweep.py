@@ -38,6 +38,9 @@ def main(argv=None):
                          "as <case>.old<k>)")
     ap.add_argument("--timeout", type=float, default=None,
                     help="kill a case after this many seconds (counts as failed)")
+    ap.add_argument("--collected", action="append", default=[], metavar="CSV",
+                    help="results table of an earlier run directory (repeat): points it "
+                         "lists as done are not run again")
     ap.add_argument("--post", action="store_true",
                     help="after the runs, post-process the done points and write "
                          "sweep_results.csv")
@@ -55,13 +58,15 @@ def main(argv=None):
             return 0
         sw = sweeprun.Sweep(a.template, a.run_dir, sets, jobs=a.jobs, prefix=a.prefix,
                             command=a.command, skip_failed=a.skip_failed, clean=a.clean,
-                            timeout=a.timeout)
+                            timeout=a.timeout,
+                            collected=sweeprun.collected_cases(a.collected))
         summ = sweeprun.run_until_interrupted(sw)
         if summ is None:
             return 130
         failed = [n for n, s in summ["run"] if s == "failed"]
-        print("[sweep] finished: %d run, %d skipped (done), %d failed%s"
-              % (len(summ["run"]), len(summ["skipped_done"]), len(failed),
+        print("[sweep] finished: %d run, %d skipped (done), %d collected earlier, %d failed%s"
+              % (len(summ["run"]), len(summ["skipped_done"]),
+                 len(summ["skipped_collected"]), len(failed),
                  (": " + ", ".join(failed)) if failed else ""))
     if a.post or a.post_only:
         path, rows = sweeprun.collect(a.run_dir)

@@ -101,7 +101,7 @@ def _now():
 class Sweep(object):
     def __init__(self, template, rundir, sets, jobs=None, prefix="", command="./Allrun",
                  skip_failed=False, clean=False, timeout=None, log=print, edit=None,
-                 params_file="caseParameters"):
+                 params_file="caseParameters", collected=()):
         self.template = os.path.abspath(template)
         self.rundir = os.path.abspath(rundir)
         self.sets = sets
@@ -123,6 +123,9 @@ class Sweep(object):
         self.procs = {}
         self.interrupted = False
         self.resume = set()
+        # points finished in an earlier run directory and already collected
+        # (a results table kept in the repository): not re-run here
+        self.collected = set(collected)
         if not os.path.isdir(self.template):
             raise FileNotFoundError("template case %s not found" % self.template)
         if not os.path.exists(os.path.join(self.template, params_file)):
@@ -144,7 +147,8 @@ class Sweep(object):
         cols = BASE_COLUMNS[:1] + self.keys + BASE_COLUMNS[1:]
         extra = sorted({k for r in self.table.values() for k in r} - set(cols))
         cols += extra
-        names = self.order + sorted(set(self.table) - set(self.order))
+        names = ([n for n in self.order if n in self.table]
+                 + sorted(set(self.table) - set(self.order)))
         tmp = self.status_path + ".tmp"
         with open(tmp, "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=cols)
@@ -283,8 +287,12 @@ class Sweep(object):
         pts = self.points()
         self.order = [n for n, _ in pts]
         todo = []
-        summary = {"skipped_done": [], "skipped_failed": [], "run": []}
+        summary = {"skipped_done": [], "skipped_failed": [], "skipped_collected": [],
+                   "run": []}
         for name, point in pts:
+            if name in self.collected and not self.is_done(name):
+                summary["skipped_collected"].append(name)
+                continue
             if self.is_done(name):
                 summary["skipped_done"].append(name)
                 continue
@@ -303,9 +311,10 @@ class Sweep(object):
             todo.append((name, point))
         with self.lock:
             self.save_table()
-        self.log("[sweep] %d points: %d done (skipped), %d to run, %d failed kept; %d at once"
-                 % (len(pts), len(summary["skipped_done"]), len(todo),
-                    len(summary["skipped_failed"]), self.jobs))
+        self.log("[sweep] %d points: %d done (skipped), %d collected earlier (skipped), "
+                 "%d to run, %d failed kept; %d at once"
+                 % (len(pts), len(summary["skipped_done"]), len(summary["skipped_collected"]),
+                    len(todo), len(summary["skipped_failed"]), self.jobs))
         pool = ThreadPoolExecutor(max_workers=self.jobs)
         futs = [pool.submit(self.run_one, n, p) for n, p in todo]
         try:
@@ -335,6 +344,18 @@ def run_until_interrupted(sweep, tag="sweep"):
         return None
     finally:
         signal.signal(signal.SIGTERM, old)
+
+
+def collected_cases(paths):
+    """Case names listed as done in earlier results tables (CSV with
+    'case' and 'status' columns); missing files are ignored."""
+    names = set()
+    for path in paths:
+        if not os.path.exists(path):
+            continue
+        with open(path, newline="") as fh:
+            names |= {r["case"] for r in csv.DictReader(fh) if r.get("status") == "done"}
+    return names
 
 
 def collect(rundir, out_csv=None, post=True, log=print):
