@@ -152,6 +152,42 @@ class CommandTest(_util.TmpDirCase):
         self.assertEqual(r2.returncode, 0, r2.stderr)
         self.assertIn("4 done (skipped)", r2.stdout + r2.stderr)
 
+    def test_archive_finishes_on_another_run_directory(self):
+        tpl = os.path.join(self.tmp, "tpl")
+        os.makedirs(tpl)
+        with open(os.path.join(tpl, "caseParameters"), "w") as fh:
+            fh.write("d 2.8e-3;\nrhoP 1123;\nkn 5000;\ndtFluid 1e-4;\nnDem 20;\n")
+        with open(os.path.join(tpl, "Allrun"), "w") as fh:
+            fh.write(FAKE_ALLRUN)
+        os.chmod(os.path.join(tpl, "Allrun"), 0o755 | stat.S_IXUSR)
+        arch = os.path.join(self.tmp, "archive")
+
+        def run(rd, values):
+            cmd = [_util.PY, TRADE, "--template", tpl, "--scene", "conveying", "--setting",
+                   "demPerFluid", "--values", values, "--run-dir", rd, "-j", "2",
+                   "--archive", arch]
+            return subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+
+        # the first machine finishes two values, the second the rest
+        first = os.path.join(self.tmp, "runs1")
+        r = run(first, "2,10")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual(sorted(os.listdir(arch)), ["demPerFluid10.json", "demPerFluid2.json"])
+        second = os.path.join(self.tmp, "runs2")
+        r = run(second, "2,5,10,50")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("2 collected earlier (skipped)", r.stdout + r.stderr)
+        self.assertEqual(sorted(d for d in os.listdir(second) if d.startswith("demPerFluid")),
+                         ["demPerFluid5", "demPerFluid50"])
+        with open(os.path.join(second, "trade_demPerFluid.csv"), newline="") as fh:
+            rows = {x["value"]: x for x in csv.DictReader(fh)}
+        qref = 1 + 1 / 4.0
+        for n in (2, 5, 10, 50):
+            self.assertEqual(rows[str(n)]["status"], "done")
+            self.assertAlmostEqual(float(rows[str(n)]["cpu"]), 2 * n)
+            self.assertAlmostEqual(float(rows[str(n)]["flowRateError"]),
+                                   abs(1 + 1.0 / n ** 2 - qref) / qref, places=6)
+
     def test_bad_setting_value(self):
         tpl = os.path.join(self.tmp, "tpl")
         os.makedirs(tpl)

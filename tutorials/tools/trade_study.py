@@ -21,7 +21,8 @@ Examples (vertical conveying, alpha 0.16, 14 m/s, 4 s of flow):
       --params-file caseParameters.air --command "./Allrun air" \\
       --setting demPerFluid --values 1,5,10,50 --run-dir runs/trade/settling
 Re-running the same command resumes; --collect-only only rebuilds the
-tables from finished runs.
+tables from finished runs; --archive DIR keeps every finished run's figures
+(in the repository) so a study can be finished on another machine.
 """
 import argparse
 import os
@@ -60,6 +61,9 @@ def main(argv=None):
                          "(default conveying: flowRateError=0.02 profileError=0.05)")
     ap.add_argument("-j", "--jobs", type=int, default=1)
     ap.add_argument("--collect-only", action="store_true")
+    ap.add_argument("--archive", metavar="DIR",
+                    help="keep each finished run's cost and metrics in DIR/<case>.json; "
+                         "runs found there are not run again")
     a = ap.parse_args(argv)
 
     values = [v.strip() for v in a.values.split(",") if v.strip()]
@@ -88,14 +92,18 @@ def main(argv=None):
 
     if not a.collect_only:
         sw = sweeprun.Sweep(a.template, a.run_dir, [(a.setting, values)], jobs=a.jobs,
-                            command=a.command, edit=edit, params_file=a.params_file)
+                            command=a.command, edit=edit, params_file=a.params_file,
+                            collected={sweeprun.case_name([(a.setting, v)]) for v in values
+                                       if T.archived(a.archive, sweeprun.case_name(
+                                           [(a.setting, v)]))})
         summary = sweeprun.run_until_interrupted(sw, "trade")
         if summary is None:
             return 130
         failed = [n for n, s in summary["run"] if s == "failed"]
         if failed:
             print("[trade] failed runs: %s (kept in %s)" % (", ".join(failed), a.run_dir))
-    rows = T.collect(a.run_dir, a.scene, a.setting, values, ref, edits, limits)
+    rows = T.collect(a.run_dir, a.scene, a.setting, values, ref, edits, limits,
+                     archive=a.archive)
     out = T.write_outputs(a.run_dir, a.scene, a.setting, rows, ref, limits)
     print(open(out["md"]).read())
     return 0 if all(r.get("status") == "done" for r in rows) else 1

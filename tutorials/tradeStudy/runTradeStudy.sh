@@ -11,7 +11,8 @@
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
 #           cellSize settling fluidizedBed post   (default: all)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
-#   resumes: finished runs are kept, an interrupted run continues from its
+#   resumes: finished runs are kept (also in results/points/, so a new run
+#   directory does not redo them), an interrupted run continues from its
 #   last write.
 cd "${0%/*}" || exit 1
 export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
@@ -21,7 +22,19 @@ gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
 all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed post"
 stages="${gfArgs[*]:-$all}"
-trade() { "$GF_PYTHON" "$GF_ROOT/tutorials/tools/trade_study.py" -j "$gfJobs" "$@"; }
+# every finished run's cost and metrics are kept in results/points/<stage>/
+# (committed), so a stage interrupted by the end of a machine's session is
+# finished elsewhere without re-running what it had done
+here=$PWD
+trade() {
+    local rd="" prev="" a
+    for a in "$@"; do
+        [ "$prev" = --run-dir ] && rd=$a
+        prev=$a
+    done
+    "$GF_PYTHON" "$GF_ROOT/tutorials/tools/trade_study.py" -j "$gfJobs" \
+        --archive "$here/results/points/$(basename "$rd")" "$@"
+}
 V="--template $GF_ROOT/tutorials/pneumaticConveying/verticalPipe --scene conveying"
 B="--set nParticles=1000 --set Ugas=14 --set endTime=5"
 for s in $stages; do

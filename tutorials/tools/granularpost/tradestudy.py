@@ -311,10 +311,36 @@ def cheapest_within(rows, limits, cost="cpu"):
 
 
 # ---------------------------------------------------------------- tables
-def collect(rundir, scene, setting, values, ref, edits, limits):
+def archived(archive, name):
+    """The archived figures of a finished run (see collect), or None."""
+    if not archive:
+        return None
+    path = os.path.join(archive, name + ".json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def archive_run(archive, name, row, metrics):
+    """Keeps a finished run's cost and metrics in archive/<case>.json (a
+    directory in the repository), so that the study can be finished in
+    another run directory or on another machine without re-running it."""
+    os.makedirs(archive, exist_ok=True)
+    rec = {"value": row["value"], "status": "done", "cpu": row.get("cpu"),
+           "wall": row.get("wall"), "cpu_is_wall": bool(row.get("cpu_is_wall")),
+           "metrics": metrics}
+    tmp = os.path.join(archive, name + ".json.tmp")
+    with open(tmp, "w") as fh:
+        json.dump(rec, fh, indent=1)
+    os.replace(tmp, os.path.join(archive, name + ".json"))
+
+
+def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
     """One row per value: status, numerics note, cost, metrics, errors
     against the reference; the cheapest value within the limits and the
-    Pareto front flagged."""
+    Pareto front flagged. With archive, a finished run's figures are kept
+    there, and a run missing from rundir is taken from there."""
     status = {}
     spath = os.path.join(rundir, "sweep_status.csv")
     if os.path.exists(spath):
@@ -336,8 +362,17 @@ def collect(rundir, scene, setting, values, ref, edits, limits):
         if row["status"] == "done":
             try:
                 metrics[v] = SCENES[scene](case)
+                if archive:
+                    archive_run(archive, name, row, metrics[v])
             except (OSError, ValueError, KeyError) as e:
                 row["status"] = "no results (%s)" % e
+        kept = archived(archive, name) if row["status"] != "done" else None
+        if kept:
+            row.update(status="done", cpu=kept.get("cpu"), wall=kept.get("wall"),
+                       cpu_is_wall=kept.get("cpu_is_wall", False))
+            metrics[v] = kept["metrics"]
+            if scene == "settling":
+                metrics[v]["history"] = tuple(metrics[v]["history"])
         rows.append(row)
     if ref in metrics:
         for row in rows:
