@@ -625,6 +625,35 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     const scalarField& V = mesh_.V().field();
     beta_.setSize(here_.size());
     fDragOld_.setSize(here_.size(), Zero);
+    voidFraction_->dragShares(here_, exchange_, shareCells_, shareWeights_);
+
+    // The owner computes the coefficient with the fluid velocity over all
+    // of the particle's shares; every copy (halo copies of a spreading
+    // model too) deposits its shares in this rank's cells
+    vectorField Up(fluidVelocityAtParcels(Uc));
+    forAll(here_.x, k)
+    {
+        beta_[k] = 0;
+        if (!here_.owned[k])
+        {
+            continue;
+        }
+        const vector slip = Up[k] - here_.v[k];
+        scalar b = drag_->beta(here_.r[k], epsP_[k], mag(slip), rho_, mu);
+        if (pairing_ != pairing::A)
+        {
+            b /= epsP_[k];
+        }
+        beta_[k] = b;
+        if (!implicit_)
+        {
+            fDragOld_[k] = b*slip;
+        }
+    }
+    if (voidFraction_->spreadsDrag())
+    {
+        exchange_.sumOverCopies(here_, beta_);
+    }
 
     scalarField& K = Ksl_.primitiveFieldRef();
     vectorField& S = fExpl_.primitiveFieldRef();
@@ -632,28 +661,24 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     S = Zero;
     forAll(here_.x, k)
     {
-        if (!here_.owned[k])
+        const scalar b = beta_[k];
+        const labelList& cs = shareCells_[k];
+        const scalarList& ws = shareWeights_[k];
+        forAll(cs, i)
         {
-            beta_[k] = 0;
-            continue;
-        }
-        const label c = here_.cell[k];
-        const vector slip = Uc[c] - here_.v[k];
-        scalar b = drag_->beta(here_.r[k], epsP_[k], mag(slip), rho_, mu);
-        if (pairing_ != pairing::A)
-        {
-            b /= epsP_[k];
-        }
-        beta_[k] = b;
-        if (implicit_)
-        {
-            K[c] += b/(rho_*V[c]);
-            S[c] += b*here_.v[k]/(rho_*V[c]);
-        }
-        else
-        {
-            S[c] -= b*slip/(rho_*V[c]);
-            fDragOld_[k] = b*slip;
+            // (w b) first: a single share of weight 1 gives the own-cell
+            // figures bit for bit
+            const label c = cs[i];
+            const scalar bw = ws[i]*b;
+            if (implicit_)
+            {
+                K[c] += bw/(rho_*V[c]);
+                S[c] += bw*here_.v[k]/(rho_*V[c]);
+            }
+            else
+            {
+                S[c] -= bw*(Up[k] - here_.v[k])/(rho_*V[c]);
+            }
         }
     }
     Ksl_.correctBoundaryConditions();
@@ -663,6 +688,31 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
         checkExplicitStep();
     }
     stopTimer(FORCES);
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::granular::granularCoupling::fluidVelocityAtParcels
+(
+    const vectorField& Uc
+) const
+{
+    tmp<vectorField> tu(new vectorField(here_.size(), Zero));
+    vectorField& u = tu.ref();
+    forAll(u, k)
+    {
+        const labelList& cs = shareCells_[k];
+        const scalarList& ws = shareWeights_[k];
+        forAll(cs, i)
+        {
+            u[k] += ws[i]*Uc[cs[i]];
+        }
+    }
+    if (voidFraction_->spreadsDrag())
+    {
+        exchange_.sumOverCopies(here_, u);
+    }
+    return tu;
 }
 
 
@@ -680,9 +730,10 @@ void Foam::granular::granularCoupling::checkExplicitStep() const
     scalarField K(V.size(), Zero);
     forAll(here_.x, k)
     {
-        if (here_.owned[k])
+        const labelList& cs = shareCells_[k];
+        forAll(cs, i)
         {
-            K[here_.cell[k]] += beta_[k]/(rho_*V[here_.cell[k]]);
+            K[cs[i]] += shareWeights_[k][i]*beta_[k]/(rho_*V[cs[i]]);
         }
     }
     scalar rate = 0;
@@ -755,6 +806,7 @@ void Foam::granular::granularCoupling::evolve
     // exactly minus the drag part through Ksl/fExpl evaluated at that U.
     fHere_.setSize(here_.size());
     vector Fp(Zero), Fdrag(Zero);
+    const vectorField Up(fluidVelocityAtParcels(Uc));
 
     forAll(here_.x, k)
     {
@@ -763,12 +815,13 @@ void Foam::granular::granularCoupling::evolve
             fHere_[k] = Zero;
             continue;
         }
-        const label c = here_.cell[k];
         const scalar Vp =
             4.0/3.0*constant::mathematical::pi*pow3(here_.r[k]);
         // Explicit coupling holds the force that entered the fluid source
         const vector f =
-            implicit_ ? beta_[k]*(Uc[c] - here_.v[k]) : fDragOld_[k];
+            implicit_
+          ? beta_[k]*(Up[k] - here_.v[k])
+          : fDragOld_[k];
         fHere_[k] = f;
         Fdrag += f;
         if (gradPForce_)

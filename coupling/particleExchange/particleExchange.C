@@ -332,3 +332,90 @@ void Foam::granular::particleExchange::returnForces
         }
     }
 }
+
+
+template<class Type>
+void Foam::granular::particleExchange::sumCopies
+(
+    const granularParcels& here,
+    Field<Type>& vals
+) const
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const label nProcs = Pstream::nProcs();
+
+    // Copies to their DEM rank, in the order that rank sent them here
+    // (distribute keeps each sender's order), so no index travels
+    List<List<Type>> toDem(nProcs), fromFluid;
+    {
+        List<DynamicList<Type>> buf(nProcs);
+        forAll(here.x, k)
+        {
+            buf[here.origProc[k]].append(vals[k]);
+        }
+        forAll(buf, proci) toDem[proci].transfer(buf[proci]);
+    }
+    Pstream::exchange<List<Type>, Type>(toDem, fromFluid);
+
+    Field<Type> total(owner_.size(), Zero);
+    forAll(fromFluid, proci)
+    {
+        const labelList& idx = sendIndex_[proci];
+        const List<Type>& b = fromFluid[proci];
+        if (b.size() != idx.size())
+        {
+            FatalErrorInFunction
+                << "fluid rank " << proci << " returned " << b.size()
+                << " values for the " << idx.size()
+                << " particles sent to it" << abort(FatalError);
+        }
+        forAll(b, j)
+        {
+            total[idx[j]] += b[j];
+        }
+    }
+
+    // The totals back to every copy
+    List<List<Type>> toFluid(nProcs), fromDem;
+    forAll(sendIndex_, proci)
+    {
+        const labelList& idx = sendIndex_[proci];
+        List<Type>& b = toFluid[proci];
+        b.setSize(idx.size());
+        forAll(idx, j)
+        {
+            b[j] = total[idx[j]];
+        }
+    }
+    Pstream::exchange<List<Type>, Type>(toFluid, fromDem);
+
+    labelList next(nProcs, 0);
+    forAll(here.x, k)
+    {
+        const label proci = here.origProc[k];
+        vals[k] = fromDem[proci][next[proci]++];
+    }
+}
+
+
+void Foam::granular::particleExchange::sumOverCopies
+(
+    const granularParcels& here,
+    scalarField& vals
+) const
+{
+    sumCopies(here, vals);
+}
+
+
+void Foam::granular::particleExchange::sumOverCopies
+(
+    const granularParcels& here,
+    vectorField& vals
+) const
+{
+    sumCopies(here, vals);
+}

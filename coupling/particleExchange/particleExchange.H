@@ -51,6 +51,9 @@ class particleExchange
     labelList owner_;
 
     label locate(const point& p, label hint) const;
+
+    template<class Type>
+    void sumCopies(const granularParcels& here, Field<Type>& vals) const;
     bool nearlyInCell(const point& p, label celli) const;
 
 public:
@@ -81,6 +84,15 @@ public:
 
     //- Global cell of each local DEM particle after distribute()
     const labelList& newHints() const { return newHint_; }
+
+    //- Sum per-copy values over every fluid rank's copy of each particle
+    //  (its owner and its halo copies) and give each copy the total: a
+    //  spreading model's partial sums over local cells become the
+    //  particle's full sum. Routed through the particle's DEM rank, which
+    //  knows where it sent each particle; no global arrays. No-op in
+    //  serial.
+    void sumOverCopies(const granularParcels& here, scalarField& vals) const;
+    void sumOverCopies(const granularParcels& here, vectorField& vals) const;
 
     //- True when p lies inside another rank's (halo-widened) box
     bool inOtherRank(const point& p, scalar halo) const;

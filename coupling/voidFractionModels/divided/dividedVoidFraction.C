@@ -137,20 +137,68 @@ void Foam::granular::voidFractionModels::divided::atParticles
 ) const
 {
     const vectorField& f = tf().primitiveField();
+    labelListList cells;
+    scalarListList weights;
+    dragShares(parcels, exchange, cells, weights);
     fp.setSize(parcels.size());
-    fp = vector::zero;
+    forAll(fp, k)
+    {
+        fp[k] = Zero;
+        forAll(cells[k], i)
+        {
+            fp[k] += weights[k][i]*f[cells[k][i]];
+        }
+    }
+    exchange.sumOverCopies(parcels, fp);
+    forAll(fp, k)
+    {
+        if (!parcels.owned[k])
+        {
+            fp[k] = Zero;
+        }
+    }
+    tf.clear();
+}
+
+
+void Foam::granular::voidFractionModels::divided::dragShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    labelListList& cells,
+    scalarListList& weights
+) const
+{
+    cells.setSize(parcels.size());
+    weights.setSize(parcels.size());
+    forAll(cells, k)
+    {
+        cells[k].clear();
+        weights[k].clear();
+    }
     forEachShare
     (
         parcels,
         exchange,
         [&](label k, label c, scalar share)
         {
-            const label home = parcels.cell[k];
-            if (parcels.owned[k] && home >= 0)
+            // in another rank's cells: its halo copy's share
+            if (c < 0)
             {
-                fp[k] += share*f[c >= 0 ? c : home];
+                return;
             }
+            labelList& cs = cells[k];
+            scalarList& ws = weights[k];
+            forAll(cs, i)
+            {
+                if (cs[i] == c)
+                {
+                    ws[i] += share;
+                    return;
+                }
+            }
+            cs.append(c);
+            ws.append(share);
         }
     );
-    tf.clear();
 }

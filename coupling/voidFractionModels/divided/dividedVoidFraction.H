@@ -66,6 +66,26 @@ public:
         vectorField& fp
     ) const override;
 
+    //- The volume shares of the porosity (SPEC section 4, divided): the
+    //  reaction of SPEC eq. (5) is split the way the particle's volume is,
+    //  not summed into the centre's cell. With own-cell drag on a divided
+    //  porosity the drag coefficient jumps where the porosity does not, and
+    //  the cell velocity (U = HbyA - rAU grad p, rAU from the jumping
+    //  coefficient) falls below the flux-implied interstitial velocity in
+    //  the dense cells: the liquid bed settled 3.8 % too dense at 0.03 m/s
+    //  (0.5 % with the shares). Owned parcels and halo copies list their
+    //  shares in this rank's cells; a share in another rank's cells is
+    //  that rank's halo copy's.
+    void dragShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        labelListList& cells,
+        scalarListList& weights
+    ) const override;
+
+    bool spreadsDrag() const override { return true; }
+
     const List<vector>& offsets() const { return offsets_; }
 };
 

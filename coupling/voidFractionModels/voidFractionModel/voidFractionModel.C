@@ -108,3 +108,30 @@ void Foam::granular::voidFractionModel::atParticles
         fp[k] = parcels.owned[k] && c >= 0 ? g()[c] : vector::zero;
     }
 }
+
+
+void Foam::granular::voidFractionModel::dragShares
+(
+    const granularParcels& parcels,
+    const particleExchange&,
+    labelListList& cells,
+    scalarListList& weights
+) const
+{
+    cells.setSize(parcels.size());
+    weights.setSize(parcels.size());
+    forAll(cells, k)
+    {
+        const label c = parcels.cell[k];
+        if (parcels.owned[k] && c >= 0)
+        {
+            cells[k] = labelList(1, c);
+            weights[k] = scalarList(1, 1.0);
+        }
+        else
+        {
+            cells[k].clear();
+            weights[k].clear();
+        }
+    }
+}

@@ -105,6 +105,26 @@ public:
         vectorField& fp
     ) const;
 
+    //- The cells each owned parcel exchanges drag with, and their weights
+    //  (summing to one): the drag reads the fluid velocity through them and
+    //  deposits its coefficient through the same weights, so the exchange
+    //  stays equal and opposite (SPEC eq. 5) while the drag coefficient
+    //  field is as smooth as the porosity. Default: the parcel's own cell;
+    //  halo copies get none. A spreading model lists, for owned parcels
+    //  and halo copies alike, the shares in this rank's cells; the
+    //  partial sums are completed by particleExchange::sumOverCopies.
+    virtual void dragShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        labelListList& cells,
+        scalarListList& weights
+    ) const;
+
+    //- True when dragShares reaches beyond the own cell (halo copies
+    //  carry shares, parallel runs complete the sums across ranks)
+    virtual bool spreadsDrag() const { return false; }
+
     scalar minVoidFraction() const { return minVoidFraction_; }
 };
 
