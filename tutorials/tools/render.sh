@@ -23,19 +23,35 @@ fi
 # ParaView opens the fluid case through an empty .foam file
 [ -d "$case_dir/system" ] && [ ! -e "$case_dir/case.foam" ] && touch "$case_dir/case.foam"
 xpid=""
-cleanup() { [ -n "$xpid" ] && kill "$xpid" 2>/dev/null || true; }
+xlock="${TMPDIR:-/tmp}/granular-suite-xvfb.lock"
+# A stopping Xvfb removes its display's socket on the way out; a server
+# started for the same display meanwhile would lose its socket ("bad X
+# server connection"). Starting and stopping therefore take the same lock,
+# and the stop waits for the server to be gone.
+cleanup() {
+    [ -n "$xpid" ] || return 0
+    exec 8>"$xlock"
+    flock -w 60 8
+    kill "$xpid" 2>/dev/null
+    wait "$xpid" 2>/dev/null
+    flock -u 8
+    return 0
+}
 trap cleanup EXIT
 if [ -z "$DISPLAY" ]; then
     command -v Xvfb >/dev/null || { echo "render.sh: no DISPLAY and no Xvfb" >&2; exit 2; }
     # An X server started with SIGUSR1 ignored signals its parent when it
     # accepts connections (a socket file alone is not enough under load).
-    # Two renders started together can pick the same free display: the
-    # second Xvfb then exits (the lock is taken) and this one tries the next.
+    # Renders started together (parallel ctest, sweeps) pick and start their
+    # servers one at a time, and never while another one stops.
+    exec 8>"$xlock"
+    flock -w 120 8 || { echo "render.sh: X display lock busy for 120 s" >&2; exit 2; }
     xready=0
     trap 'xready=1' USR1
     for n in $(seq 99 160); do
         [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-        (trap '' USR1; exec Xvfb ":$n" -screen 0 1920x1600x24 -nolisten tcp >/dev/null 2>&1) &
+        (trap '' USR1; exec Xvfb ":$n" -screen 0 1920x1600x24 -nolisten tcp -noreset \
+            >/dev/null 2>&1 8>&-) &
         xpid=$!
         for i in $(seq 1 600); do
             [ "$xready" = 1 ] && break
@@ -48,6 +64,12 @@ if [ -z "$DISPLAY" ]; then
         fi
         xpid=""
     done
+    flock -u 8
+    exec 8>&-
+    # -noreset: without it the server resets when its last client leaves
+    # (pvbatch's capability probe), refusing the next connection meanwhile
+    # and signalling USR1 again
+    trap '' USR1
     [ -n "$xpid" ] || { echo "render.sh: no free X display" >&2; exit 2; }
 fi
 mkdir -p "$out"
