@@ -112,19 +112,30 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
     scalarField& Vs
 ) const
 {
-    forEachShare
-    (
-        parcels,
-        exchange,
-        [&](label k, label c, scalar share)
+    // a new step: the shares are located once here and reused
+    computeShares(parcels, exchange, shareCells_, shareWeights_);
+    forAll(shareCells_, k)
+    {
+        const scalar Vp =
+            4.0/3.0*constant::mathematical::pi*pow3(parcels.r[k]);
+        forAll(shareCells_[k], i)
         {
-            if (c >= 0)
-            {
-                Vs[c] +=
-                    share*4.0/3.0*constant::mathematical::pi*pow3(parcels.r[k]);
-            }
+            Vs[shareCells_[k][i]] += shareWeights_[k][i]*Vp;
         }
-    );
+    }
+}
+
+
+void Foam::granular::voidFractionModels::divided::cachedShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange
+) const
+{
+    if (shareCells_.size() != parcels.size())
+    {
+        computeShares(parcels, exchange, shareCells_, shareWeights_);
+    }
 }
 
 
@@ -137,9 +148,9 @@ void Foam::granular::voidFractionModels::divided::atParticles
 ) const
 {
     const vectorField& f = tf().primitiveField();
-    labelListList cells;
-    scalarListList weights;
-    dragShares(parcels, exchange, cells, weights);
+    cachedShares(parcels, exchange);
+    const labelListList& cells = shareCells_;
+    const scalarListList& weights = shareWeights_;
     fp.setSize(parcels.size());
     forAll(fp, k)
     {
@@ -162,6 +173,20 @@ void Foam::granular::voidFractionModels::divided::atParticles
 
 
 void Foam::granular::voidFractionModels::divided::dragShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    labelListList& cells,
+    scalarListList& weights
+) const
+{
+    cachedShares(parcels, exchange);
+    cells = shareCells_;
+    weights = shareWeights_;
+}
+
+
+void Foam::granular::voidFractionModels::divided::computeShares
 (
     const granularParcels& parcels,
     const particleExchange& exchange,

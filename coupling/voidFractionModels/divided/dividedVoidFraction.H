@@ -33,6 +33,29 @@ class divided : public voidFractionModel
     //- Unit-sphere sample offsets
     List<vector> offsets_;
 
+    //- The shares of the last addSolidVolume (one coupling step: the
+    //  porosity, the drag and the grad p read all use them; locating the
+    //  sample points is the model's cost)
+    mutable labelListList shareCells_;
+    mutable scalarListList shareWeights_;
+
+    //- Per parcel (owned and halo copies): the cells of this rank its
+    //  sample points fall in, with their summed shares
+    void computeShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        labelListList& cells,
+        scalarListList& weights
+    ) const;
+
+    //- The cached shares, recomputed when they do not match parcels
+    void cachedShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange
+    ) const;
+
     //- Calls op(k, cell, share) for every sample point of every parcel:
     //  cell is the point's cell, its centre's cell when the point lies
     //  past the mesh (a wall overlap), or -1 when it lies in another rank
