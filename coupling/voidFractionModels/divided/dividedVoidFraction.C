@@ -21,7 +21,8 @@ Foam::granular::voidFractionModels::divided::divided
     const dictionary& coeffs
 )
 :
-    voidFractionModel(mesh, coeffs)
+    voidFractionModel(mesh, coeffs),
+    localBb_(mesh.points(), false)
 {
     const label n = coeffs.lookupOrDefault<label>("nPerAxis", 4);
     if (n < 2 || n > 16)
@@ -81,7 +82,7 @@ void Foam::granular::voidFractionModels::divided::forEachShare
                 }
                 // a point past the mesh (a wall overlap, a periodic side)
                 // is never in a cell: skip the search
-                if (c < 0 && mesh_.bounds().contains(p))
+                if (c < 0 && localBb_.contains(p))
                 {
                     c = mesh_.findCell(p);
                 }

@@ -33,6 +33,11 @@ class divided : public voidFractionModel
     //- Unit-sphere sample offsets
     List<vector> offsets_;
 
+    //- This rank's cells' bounding box (mesh_.bounds() is the global
+    //  one in parallel: a sample in another rank's cells then went through
+    //  a full cell search, findTet 16 % of a 2-rank liquid bed)
+    boundBox localBb_;
+
     //- The shares of the last addSolidVolume (one coupling step: the
     //  porosity, the drag and the grad p read all use them; locating the
     //  sample points is the model's cost)
