@@ -625,12 +625,14 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     const scalarField& V = mesh_.V().field();
     beta_.setSize(here_.size());
     fDragOld_.setSize(here_.size(), Zero);
-    voidFraction_->dragShares(here_, exchange_, shareCells_, shareWeights_);
+    const labelListList& shareCells = voidFraction_->shareCells();
+    const scalarListList& shareWeights = voidFraction_->shareWeights();
 
     // The owner computes the coefficient with the fluid velocity over all
     // of the particle's shares; every copy (halo copies of a spreading
     // model too) deposits its shares in this rank's cells
-    vectorField Up(fluidVelocityAtParcels(Uc));
+    vectorField Up;
+    voidFraction_->readThroughShares(here_, exchange_, Uc, Up);
     forAll(here_.x, k)
     {
         beta_[k] = 0;
@@ -662,8 +664,8 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     forAll(here_.x, k)
     {
         const scalar b = beta_[k];
-        const labelList& cs = shareCells_[k];
-        const scalarList& ws = shareWeights_[k];
+        const labelList& cs = shareCells[k];
+        const scalarList& ws = shareWeights[k];
         forAll(cs, i)
         {
             // (w b) first: a single share of weight 1 gives the own-cell
@@ -691,31 +693,6 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
 }
 
 
-Foam::tmp<Foam::vectorField>
-Foam::granular::granularCoupling::fluidVelocityAtParcels
-(
-    const vectorField& Uc
-) const
-{
-    tmp<vectorField> tu(new vectorField(here_.size(), Zero));
-    vectorField& u = tu.ref();
-    forAll(u, k)
-    {
-        const labelList& cs = shareCells_[k];
-        const scalarList& ws = shareWeights_[k];
-        forAll(cs, i)
-        {
-            u[k] += ws[i]*Uc[cs[i]];
-        }
-    }
-    if (voidFraction_->spreadsDrag())
-    {
-        exchange_.sumOverCopies(here_, u);
-    }
-    return tu;
-}
-
-
 void Foam::granular::granularCoupling::checkExplicitStep() const
 {
     // Explicit coupling advances the gas's relaxation towards the particles,
@@ -728,12 +705,14 @@ void Foam::granular::granularCoupling::checkExplicitStep() const
     // gas (the largest slip of the run).
     const scalarField& V = mesh_.V().field();
     scalarField K(V.size(), Zero);
+    const labelListList& shareCells = voidFraction_->shareCells();
+    const scalarListList& shareWeights = voidFraction_->shareWeights();
     forAll(here_.x, k)
     {
-        const labelList& cs = shareCells_[k];
+        const labelList& cs = shareCells[k];
         forAll(cs, i)
         {
-            K[cs[i]] += shareWeights_[k][i]*beta_[k]/(rho_*V[cs[i]]);
+            K[cs[i]] += shareWeights[k][i]*beta_[k]/(rho_*V[cs[i]]);
         }
     }
     scalar rate = 0;
@@ -806,7 +785,8 @@ void Foam::granular::granularCoupling::evolve
     // exactly minus the drag part through Ksl/fExpl evaluated at that U.
     fHere_.setSize(here_.size());
     vector Fp(Zero), Fdrag(Zero);
-    const vectorField Up(fluidVelocityAtParcels(Uc));
+    vectorField Up;
+    voidFraction_->readThroughShares(here_, exchange_, Uc, Up);
 
     forAll(here_.x, k)
     {

@@ -59,10 +59,6 @@ namespace granular
 
 class granularCoupling
 {
-    //- Fluid velocity at every parcel through its drag shares (summed
-    //  over ranks for a spreading model)
-    tmp<vectorField> fluidVelocityAtParcels(const vectorField& Uc) const;
-
 public:
     enum class pairing { A, B, studyLiteral };
 
@@ -96,8 +92,6 @@ private:
     scalarField beta_;            // per parcel, pairing-adjusted [kg/s]
     vectorField fHere_;
     vectorField fDragOld_;
-    labelListList shareCells_;    // per parcel: cells it exchanges drag with
-    scalarListList shareWeights_; // and their weights (sum 1)
     vectorField fLocal_;
 
     // Diagnostics

@@ -117,7 +117,8 @@ class ErrorsTest(_util.TmpDirCase):
 
 
 class CommandTest(_util.TmpDirCase):
-    def test_whole_command(self):
+    def fake_template(self):
+        """A case template whose Allrun is FAKE_ALLRUN."""
         tpl = os.path.join(self.tmp, "tpl")
         os.makedirs(tpl)
         with open(os.path.join(tpl, "caseParameters"), "w") as fh:
@@ -125,6 +126,10 @@ class CommandTest(_util.TmpDirCase):
         with open(os.path.join(tpl, "Allrun"), "w") as fh:
             fh.write(FAKE_ALLRUN)
         os.chmod(os.path.join(tpl, "Allrun"), 0o755 | stat.S_IXUSR)
+        return tpl
+
+    def test_whole_command(self):
+        tpl = self.fake_template()
         rd = os.path.join(self.tmp, "runs")
         cmd = [_util.PY, TRADE, "--template", tpl, "--scene", "conveying", "--setting",
                "demPerFluid", "--values", "2,5,10,50", "--run-dir", rd, "-j", "2"]
@@ -153,13 +158,7 @@ class CommandTest(_util.TmpDirCase):
         self.assertIn("4 done (skipped)", r2.stdout + r2.stderr)
 
     def test_archive_finishes_on_another_run_directory(self):
-        tpl = os.path.join(self.tmp, "tpl")
-        os.makedirs(tpl)
-        with open(os.path.join(tpl, "caseParameters"), "w") as fh:
-            fh.write("d 2.8e-3;\nrhoP 1123;\nkn 5000;\ndtFluid 1e-4;\nnDem 20;\n")
-        with open(os.path.join(tpl, "Allrun"), "w") as fh:
-            fh.write(FAKE_ALLRUN)
-        os.chmod(os.path.join(tpl, "Allrun"), 0o755 | stat.S_IXUSR)
+        tpl = self.fake_template()
         arch = os.path.join(self.tmp, "archive")
 
         def run(rd, values):

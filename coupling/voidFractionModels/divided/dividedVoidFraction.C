@@ -45,12 +45,10 @@ Foam::granular::voidFractionModels::divided::divided
     offsets_.transfer(pts);
 }
 
-template<class Op>
-void Foam::granular::voidFractionModels::divided::forEachShare
+void Foam::granular::voidFractionModels::divided::addShares
 (
     const granularParcels& parcels,
-    const particleExchange& exchange,
-    const Op& op
+    const particleExchange& exchange
 ) const
 {
     const scalar share = 1.0/offsets_.size();
@@ -58,6 +56,8 @@ void Foam::granular::voidFractionModels::divided::forEachShare
     {
         const scalar r = parcels.r[k];
         const label home = parcels.cell[k];
+        labelList& cs = shareCells_[k];
+        scalarList& ws = shareWeights_[k];
         label hint = home;
         for (const vector& o : offsets_)
         {
@@ -89,17 +89,27 @@ void Foam::granular::voidFractionModels::divided::forEachShare
             }
             if (c >= 0)
             {
-                op(k, c, share);
                 hint = c;
             }
             else if (parcels.owned[k] && !exchange.inOtherRank(p, 0))
             {
                 // outside the mesh (a wall overlap): keep the volume
-                op(k, home, share);
+                c = home;
             }
             else
             {
-                op(k, label(-1), share);
+                // in another rank's cells: its halo copy's share
+                continue;
+            }
+            const label i = cs.find(c);
+            if (i >= 0)
+            {
+                ws[i] += share;
+            }
+            else
+            {
+                cs.append(c);
+                ws.append(share);
             }
         }
     }
@@ -109,12 +119,10 @@ void Foam::granular::voidFractionModels::divided::forEachShare
 void Foam::granular::voidFractionModels::divided::addSolidVolume
 (
     const granularParcels& parcels,
-    const particleExchange& exchange,
+    const particleExchange&,
     scalarField& Vs
 ) const
 {
-    // a new step: the shares are located once here and reused
-    computeShares(parcels, exchange, shareCells_, shareWeights_);
     forAll(shareCells_, k)
     {
         const scalar Vp =
@@ -127,19 +135,6 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
 }
 
 
-void Foam::granular::voidFractionModels::divided::cachedShares
-(
-    const granularParcels& parcels,
-    const particleExchange& exchange
-) const
-{
-    if (shareCells_.size() != parcels.size())
-    {
-        computeShares(parcels, exchange, shareCells_, shareWeights_);
-    }
-}
-
-
 void Foam::granular::voidFractionModels::divided::atParticles
 (
     const granularParcels& parcels,
@@ -148,20 +143,8 @@ void Foam::granular::voidFractionModels::divided::atParticles
     vectorField& fp
 ) const
 {
-    const vectorField& f = tf().primitiveField();
-    cachedShares(parcels, exchange);
-    const labelListList& cells = shareCells_;
-    const scalarListList& weights = shareWeights_;
-    fp.setSize(parcels.size());
-    forAll(fp, k)
-    {
-        fp[k] = Zero;
-        forAll(cells[k], i)
-        {
-            fp[k] += weights[k][i]*f[cells[k][i]];
-        }
-    }
-    exchange.sumOverCopies(parcels, fp);
+    readThroughShares(parcels, exchange, tf().primitiveField(), fp);
+    tf.clear();
     forAll(fp, k)
     {
         if (!parcels.owned[k])
@@ -169,62 +152,4 @@ void Foam::granular::voidFractionModels::divided::atParticles
             fp[k] = Zero;
         }
     }
-    tf.clear();
-}
-
-
-void Foam::granular::voidFractionModels::divided::dragShares
-(
-    const granularParcels& parcels,
-    const particleExchange& exchange,
-    labelListList& cells,
-    scalarListList& weights
-) const
-{
-    cachedShares(parcels, exchange);
-    cells = shareCells_;
-    weights = shareWeights_;
-}
-
-
-void Foam::granular::voidFractionModels::divided::computeShares
-(
-    const granularParcels& parcels,
-    const particleExchange& exchange,
-    labelListList& cells,
-    scalarListList& weights
-) const
-{
-    cells.setSize(parcels.size());
-    weights.setSize(parcels.size());
-    forAll(cells, k)
-    {
-        cells[k].clear();
-        weights[k].clear();
-    }
-    forEachShare
-    (
-        parcels,
-        exchange,
-        [&](label k, label c, scalar share)
-        {
-            // in another rank's cells: its halo copy's share
-            if (c < 0)
-            {
-                return;
-            }
-            labelList& cs = cells[k];
-            scalarList& ws = weights[k];
-            forAll(cs, i)
-            {
-                if (cs[i] == c)
-                {
-                    ws[i] += share;
-                    return;
-                }
-            }
-            cs.append(c);
-            ws.append(share);
-        }
-    );
 }

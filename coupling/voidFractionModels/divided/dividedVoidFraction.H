@@ -38,39 +38,15 @@ class divided : public voidFractionModel
     //  a full cell search, findTet 16 % of a 2-rank liquid bed)
     boundBox localBb_;
 
-    //- The shares of the last addSolidVolume (one coupling step: the
-    //  porosity, the drag and the grad p read all use them; locating the
-    //  sample points is the model's cost)
-    mutable labelListList shareCells_;
-    mutable scalarListList shareWeights_;
-
-    //- Per parcel (owned and halo copies): the cells of this rank its
-    //  sample points fall in, with their summed shares
-    void computeShares
-    (
-        const granularParcels& parcels,
-        const particleExchange& exchange,
-        labelListList& cells,
-        scalarListList& weights
-    ) const;
-
-    //- The cached shares, recomputed when they do not match parcels
-    void cachedShares
+    //- Locates every sample point (the model's cost): a point in this
+    //  rank's cells is that cell's share, a point past the mesh (a wall
+    //  overlap) the centre's cell's; a point in another rank's cells is
+    //  that rank's halo copy's share
+    void addShares
     (
         const granularParcels& parcels,
         const particleExchange& exchange
-    ) const;
-
-    //- Calls op(k, cell, share) for every sample point of every parcel:
-    //  cell is the point's cell, its centre's cell when the point lies
-    //  past the mesh (a wall overlap), or -1 when it lies in another rank
-    template<class Op>
-    void forEachShare
-    (
-        const granularParcels& parcels,
-        const particleExchange& exchange,
-        const Op& op
-    ) const;
+    ) const override;
 
 public:
     TypeName("divided");
@@ -94,24 +70,13 @@ public:
         vectorField& fp
     ) const override;
 
-    //- The volume shares of the porosity (SPEC section 4, divided): the
-    //  reaction of SPEC eq. (5) is split the way the particle's volume is,
-    //  not summed into the centre's cell. With own-cell drag on a divided
-    //  porosity the drag coefficient jumps where the porosity does not, and
-    //  the cell velocity (U = HbyA - rAU grad p, rAU from the jumping
-    //  coefficient) falls below the flux-implied interstitial velocity in
-    //  the dense cells: the liquid bed settled 3.8 % too dense at 0.03 m/s
-    //  (0.5 % with the shares). Owned parcels and halo copies list their
-    //  shares in this rank's cells; a share in another rank's cells is
-    //  that rank's halo copy's.
-    void dragShares
-    (
-        const granularParcels& parcels,
-        const particleExchange& exchange,
-        labelListList& cells,
-        scalarListList& weights
-    ) const override;
-
+    //- The drag is split the way the particle's volume is, not summed
+    //  into the centre's cell (SPEC eq. 5): with own-cell drag on a
+    //  divided porosity the drag coefficient jumps where the porosity does
+    //  not, and the cell velocity (U = HbyA - rAU grad p, rAU from the
+    //  jumping coefficient) falls below the flux-implied interstitial
+    //  velocity in the dense cells: the liquid bed settled 3.8 % too dense
+    //  at 0.03 m/s (0.5 % with the shares).
     bool spreadsDrag() const override { return true; }
 
     const List<vector>& offsets() const { return offsets_; }

@@ -1,4 +1,5 @@
 #include "voidFractionModel.H"
+#include "particleExchange.H"
 #include "mathematicalConstants.H"
 
 namespace Foam
@@ -66,6 +67,15 @@ Foam::label Foam::granular::voidFractionModel::update
     scalarField& epsP
 ) const
 {
+    shareCells_.setSize(parcels.size());
+    shareWeights_.setSize(parcels.size());
+    forAll(shareCells_, k)
+    {
+        shareCells_[k].clear();
+        shareWeights_[k].clear();
+    }
+    addShares(parcels, exchange);
+
     scalarField Vs(mesh_.nCells(), 0);
     addSolidVolume(parcels, exchange, Vs);
     porosity(Vs, eps);
@@ -110,28 +120,44 @@ void Foam::granular::voidFractionModel::atParticles
 }
 
 
-void Foam::granular::voidFractionModel::dragShares
+void Foam::granular::voidFractionModel::addShares
 (
     const granularParcels& parcels,
-    const particleExchange&,
-    labelListList& cells,
-    scalarListList& weights
+    const particleExchange&
 ) const
 {
-    cells.setSize(parcels.size());
-    weights.setSize(parcels.size());
-    forAll(cells, k)
+    forAll(parcels.x, k)
     {
         const label c = parcels.cell[k];
         if (parcels.owned[k] && c >= 0)
         {
-            cells[k] = labelList(1, c);
-            weights[k] = scalarList(1, 1.0);
+            shareCells_[k].append(c);
+            shareWeights_[k].append(1.0);
         }
-        else
+    }
+}
+
+
+void Foam::granular::voidFractionModel::readThroughShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    const vectorField& f,
+    vectorField& fp
+) const
+{
+    fp.setSize(parcels.size());
+    forAll(fp, k)
+    {
+        fp[k] = Zero;
+        const labelList& cs = shareCells_[k];
+        forAll(cs, i)
         {
-            cells[k].clear();
-            weights[k].clear();
+            fp[k] += shareWeights_[k][i]*f[cs[i]];
         }
+    }
+    if (spreadsDrag())
+    {
+        exchange.sumOverCopies(parcels, fp);
     }
 }

@@ -35,6 +35,24 @@ protected:
     const dictionary& coeffs_;
     scalar minVoidFraction_;
 
+    //- Per parcel (owned and halo copies) the cells of this rank it
+    //  exchanges drag with and their weights, filled once per coupling
+    //  step by update: the porosity, the drag and the field reads all use
+    //  this one store
+    mutable labelListList shareCells_;
+    mutable scalarListList shareWeights_;
+
+    //- Append each parcel's shares to the (emptied) store. Default: the
+    //  own cell with weight 1 for owned parcels (SPEC eq. 5), none for
+    //  halo copies. A spreading model (divided) lists, for owned parcels
+    //  and halo copies alike, the shares in this rank's cells; the
+    //  partial sums are completed by particleExchange::sumOverCopies.
+    virtual void addShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange
+    ) const;
+
 public:
     TypeName("voidFractionModel");
 
@@ -71,8 +89,9 @@ public:
     //- Turn cell solid volumes into a porosity field (may smooth)
     virtual void porosity(const scalarField& Vs, volScalarField& eps) const;
 
-    //- Full update: eps field and the porosity each owned parcel sees.
-    //  Returns the number of cells clipped at minVoidFraction.
+    //- Full update: the shares, the eps field and the porosity each
+    //  owned parcel sees. Returns the number of cells clipped at
+    //  minVoidFraction.
     label update
     (
         const granularParcels& parcels,
@@ -105,23 +124,25 @@ public:
         vectorField& fp
     ) const;
 
-    //- The cells each owned parcel exchanges drag with, and their weights
-    //  (summing to one): the drag reads the fluid velocity through them and
-    //  deposits its coefficient through the same weights, so the exchange
-    //  stays equal and opposite (SPEC eq. 5) while the drag coefficient
-    //  field is as smooth as the porosity. Default: the parcel's own cell;
-    //  halo copies get none. A spreading model lists, for owned parcels
-    //  and halo copies alike, the shares in this rank's cells; the
-    //  partial sums are completed by particleExchange::sumOverCopies.
-    virtual void dragShares
+    //- The drag shares of the last update (see shareCells_): the drag
+    //  reads the fluid velocity through them and deposits its coefficient
+    //  through the same weights, so the exchange stays equal and opposite
+    //  (SPEC eq. 5) while the drag coefficient field is as smooth as the
+    //  porosity
+    const labelListList& shareCells() const { return shareCells_; }
+    const scalarListList& shareWeights() const { return shareWeights_; }
+
+    //- f read at every parcel through its shares, completed over the
+    //  copies of a spreading model: every copy holds the full value
+    void readThroughShares
     (
         const granularParcels& parcels,
         const particleExchange& exchange,
-        labelListList& cells,
-        scalarListList& weights
+        const vectorField& f,
+        vectorField& fp
     ) const;
 
-    //- True when dragShares reaches beyond the own cell (halo copies
+    //- True when the shares reach beyond the own cell (halo copies
     //  carry shares, parallel runs complete the sums across ranks)
     virtual bool spreadsDrag() const { return false; }
 
