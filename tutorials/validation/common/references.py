@@ -88,7 +88,7 @@ def homogeneous_bed_porosity(us, d, rho_p, rho, mu, pairing="B"):
     In pairing A the weight is carried by drag plus the pressure-gradient
     force, which together equal the pairing B force; so both give the same
     porosity. With pairing A's drag alone (no pressure-gradient force) the
-    balance reads f_d = (1-eps) * buoyant weight... see bed_porosity_no_gradp."""
+    balance reads f_d = buoyant weight instead: bed_porosity_drag_only."""
     r = d / 2
     vp = math.pi * d ** 3 / 6
     w = (rho_p - rho) * vp * G
@@ -107,10 +107,28 @@ def bed_porosity_drag_only(us, d, rho_p, rho, mu):
                   0.2, 0.999999)
 
 
-def richardson_zaki_porosity(us, d, rho_p, rho, mu):
-    """Richardson-Zaki: us = vt eps^n, n from the terminal Reynolds number
-    (Rowe 1987: n = (4.7 + 0.41 Re^0.75)/(1 + 0.175 Re^0.75))."""
+def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="Rowe"):
+    """Richardson-Zaki: us = vt eps^n, n from the terminal Reynolds number.
+    correlation: "Rowe" (1987: n = (4.7 + 0.41 Re^0.75)/(1 + 0.175 Re^0.75),
+    the smooth fit used for the targets) or "RZ1954" (Richardson and Zaki's
+    own piecewise n(Re_t), no wall: 4.65 / 4.35 Re^-0.03 / 4.45 Re^-0.1 /
+    2.39 below 0.2 / 1 / 500 / above). Near minimum fluidization the two
+    differ by several per cent in eps (3 % for 1 mm glass in water at
+    0.01 m/s), a spread of the reference itself."""
     vt = terminal_slip(d, rho_p, rho, mu)
     re = rho * vt * d / mu
-    n = (4.7 + 0.41 * re ** 0.75) / (1 + 0.175 * re ** 0.75)
+    if correlation == "Rowe":
+        n = (4.7 + 0.41 * re ** 0.75) / (1 + 0.175 * re ** 0.75)
+    elif correlation == "RZ1954":
+        if re < 0.2:
+            n = 4.65
+        elif re < 1:
+            n = 4.35 * re ** -0.03
+        elif re < 500:
+            n = 4.45 * re ** -0.1
+        else:
+            n = 2.39
+    else:
+        raise ValueError(f"richardson_zaki_porosity: unknown correlation '{correlation}' "
+                         "(allowed: Rowe, RZ1954)")
     return (us / vt) ** (1 / n), n, vt

@@ -75,7 +75,10 @@ def main(runs):
         with open(os.path.join(run, "results", "metrics.json"), "w") as fh:
             json.dump({"porosity": eps, "porositySD": sd, "nDumps": n}, fh)
         e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu)
-        e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu)
+        # the target: Richardson and Zaki's own n(Re_t); Rowe's later fit
+        # is printed for the spread of the reference (3 % in eps at 0.01 m/s)
+        e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "RZ1954")
+        e_rowe, nrowe, _ = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "Rowe")
         e_wrong = ref.bed_porosity_drag_only(us, d, rp, rho, mu)
         err_bal = abs(eps - e_bal) / e_bal
         err_rz = abs(eps - e_rz) / e_rz
@@ -108,7 +111,8 @@ def main(runs):
         ok = ok and good and good_cons
         print(f"{run}: eps = {eps:.4f} +- {sd:.4f} ({n} dumps); balance "
               f"{e_bal:.4f} ({100 * err_bal:.2f} %), Richardson-Zaki {e_rz:.4f} "
-              f"(n = {nrz:.3f}, {100 * err_rz:.2f} %), drag-only balance "
+              f"(RZ 1954 n = {nrz:.3f}, {100 * err_rz:.2f} %; Rowe n = {nrowe:.3f}: "
+              f"{e_rowe:.4f}, {100 * abs(eps - e_rowe) / e_rowe:.2f} %), drag-only balance "
               f"{e_wrong:.4f}; target: {target} -> {'n/a' if fixed else ('ok' if good else 'MISS')}; "
               f"solid volume seen by the fluid vs particles {cons:.1e} (target 1e-6) -> "
               f"{'ok' if good_cons else 'MISS'}")
