@@ -26,7 +26,8 @@ t1=$(date +%s.%N)
 log=log.voidFractionPimpleFoam
 settle=$(sed -n 's/^settleTime[[:space:]]*\([^;]*\);.*/\1/p' caseParameters)
 awk -v t0="$t0" -v t1="$t1" -v load0="$load0" -v settle="$settle" '
-/Coupling: DEM dt/ { dtd = $4; dtf = $8; nd = $10; np = $(NF-1) }
+# the first line only (the next one, "DEM dt = t_c/...", would overwrite the figures)
+/^Coupling: DEM dt [0-9]/ { dtd = $4; dtf = $8; nd = $10; np = $(NF-1) }
 /coupling steps, wall/ { nsteps = $7; wall = $11 }
 /^    DEM:/ { dem = $2 } /^    locate:/ { loc = $2 } /^    void fraction:/ { vf = $3 }
 /^    forces:/ { frc = $2 } /^    fluid solve:/ { fl = $3 } /^    exchange:/ { ex = $2 }
