@@ -625,8 +625,7 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     const scalarField& V = mesh_.V().field();
     beta_.setSize(here_.size());
     fDragOld_.setSize(here_.size(), Zero);
-    const labelListList& shareCells = voidFraction_->shareCells();
-    const scalarListList& shareWeights = voidFraction_->shareWeights();
+    const voidFractionModel& vf = voidFraction_();
 
     // The owner computes the coefficient with the fluid velocity over all
     // of the particle's shares; every copy (halo copies of a spreading
@@ -664,14 +663,12 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     forAll(here_.x, k)
     {
         const scalar b = beta_[k];
-        const labelList& cs = shareCells[k];
-        const scalarList& ws = shareWeights[k];
-        forAll(cs, i)
+        for (label i = vf.shareBegin(k); i < vf.shareEnd(k); ++i)
         {
             // (w b) first: a single share of weight 1 gives the own-cell
             // figures bit for bit
-            const label c = cs[i];
-            const scalar bw = ws[i]*b;
+            const label c = vf.shareCell(i);
+            const scalar bw = vf.shareWeight(i)*b;
             if (implicit_)
             {
                 K[c] += bw/(rho_*V[c]);
@@ -705,14 +702,13 @@ void Foam::granular::granularCoupling::checkExplicitStep() const
     // gas (the largest slip of the run).
     const scalarField& V = mesh_.V().field();
     scalarField K(V.size(), Zero);
-    const labelListList& shareCells = voidFraction_->shareCells();
-    const scalarListList& shareWeights = voidFraction_->shareWeights();
+    const voidFractionModel& vf = voidFraction_();
     forAll(here_.x, k)
     {
-        const labelList& cs = shareCells[k];
-        forAll(cs, i)
+        for (label i = vf.shareBegin(k); i < vf.shareEnd(k); ++i)
         {
-            K[cs[i]] += shareWeights[k][i]*beta_[k]/(rho_*V[cs[i]]);
+            const label c = vf.shareCell(i);
+            K[c] += vf.shareWeight(i)*beta_[k]/(rho_*V[c]);
         }
     }
     scalar rate = 0;

@@ -55,8 +55,8 @@ class ReferencesTest(unittest.TestCase):
         d, rp, rho, mu = GLASS
         vt = R.terminal_slip(*GLASS)
         re = rho * vt * d / mu
-        _, n_rowe, _ = R.richardson_zaki_porosity(0.02, *GLASS)
-        _, n_54, _ = R.richardson_zaki_porosity(0.02, *GLASS, correlation="RZ1954")
+        _, n_rowe, _ = R.richardson_zaki_porosity(0.02, *GLASS, correlation="Rowe")
+        _, n_54, _ = R.richardson_zaki_porosity(0.02, *GLASS)
         self.assertAlmostEqual(n_54, 4.45 * re ** -0.1, places=12)
         self.assertAlmostEqual(n_rowe, (4.7 + 0.41 * re ** 0.75) / (1 + 0.175 * re ** 0.75),
                                places=12)

@@ -48,70 +48,57 @@ Foam::granular::voidFractionModels::divided::divided
 void Foam::granular::voidFractionModels::divided::addShares
 (
     const granularParcels& parcels,
-    const particleExchange& exchange
+    const particleExchange& exchange,
+    const label k
 ) const
 {
     const scalar share = 1.0/offsets_.size();
-    forAll(parcels.x, k)
+    const scalar r = parcels.r[k];
+    const label home = parcels.cell[k];
+    label hint = home;
+    for (const vector& o : offsets_)
     {
-        const scalar r = parcels.r[k];
-        const label home = parcels.cell[k];
-        labelList& cs = shareCells_[k];
-        scalarList& ws = shareWeights_[k];
-        label hint = home;
-        for (const vector& o : offsets_)
+        const point p = parcels.x[k] + r*o;
+        label c = -1;
+        if (hint >= 0 && mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
         {
-            const point p = parcels.x[k] + r*o;
-            label c = -1;
-            if (hint >= 0 && mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
+            c = hint;
+        }
+        else
+        {
+            if (hint >= 0)
             {
-                c = hint;
-            }
-            else
-            {
-                if (hint >= 0)
+                for (const label nb : mesh_.cellCells()[hint])
                 {
-                    for (const label nb : mesh_.cellCells()[hint])
+                    if (mesh_.pointInCell(p, nb, polyMesh::FACE_PLANES))
                     {
-                        if (mesh_.pointInCell(p, nb, polyMesh::FACE_PLANES))
-                        {
-                            c = nb;
-                            break;
-                        }
+                        c = nb;
+                        break;
                     }
                 }
-                // a point past the mesh (a wall overlap, a periodic side)
-                // is never in a cell: skip the search
-                if (c < 0 && localBb_.contains(p))
-                {
-                    c = mesh_.findCell(p);
-                }
             }
-            if (c >= 0)
+            // a point past the mesh (a wall overlap, a periodic side) is
+            // never in a cell: skip the search
+            if (c < 0 && localBb_.contains(p))
             {
-                hint = c;
-            }
-            else if (parcels.owned[k] && !exchange.inOtherRank(p, 0))
-            {
-                // outside the mesh (a wall overlap): keep the volume
-                c = home;
-            }
-            else
-            {
-                // in another rank's cells: its halo copy's share
-                continue;
-            }
-            const label i = cs.find(c);
-            if (i >= 0)
-            {
-                ws[i] += share;
-            }
-            else
-            {
-                cs.append(c);
-                ws.append(share);
+                c = mesh_.findCell(p);
             }
         }
+        if (c >= 0)
+        {
+            hint = c;
+        }
+        else if (parcels.owned[k] && !exchange.inOtherRank(p, 0))
+        {
+            // outside the mesh (a wall overlap): keep the volume
+            c = home;
+        }
+        else
+        {
+            // in another rank's cells: its halo copy's share
+            continue;
+        }
+        addShare(k, c, share);
     }
 }
 
@@ -123,13 +110,13 @@ void Foam::granular::voidFractionModels::divided::addSolidVolume
     scalarField& Vs
 ) const
 {
-    forAll(shareCells_, k)
+    forAll(parcels.x, k)
     {
         const scalar Vp =
             4.0/3.0*constant::mathematical::pi*pow3(parcels.r[k]);
-        forAll(shareCells_[k], i)
+        for (label i = shareBegin(k); i < shareEnd(k); ++i)
         {
-            Vs[shareCells_[k][i]] += shareWeights_[k][i]*Vp;
+            Vs[shareCell_[i]] += shareWeight_[i]*Vp;
         }
     }
 }

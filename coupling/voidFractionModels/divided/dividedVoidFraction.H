@@ -45,7 +45,8 @@ class divided : public voidFractionModel
     void addShares
     (
         const granularParcels& parcels,
-        const particleExchange& exchange
+        const particleExchange& exchange,
+        const label k
     ) const override;
 
 public:

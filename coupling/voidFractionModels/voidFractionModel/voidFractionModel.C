@@ -67,14 +67,15 @@ Foam::label Foam::granular::voidFractionModel::update
     scalarField& epsP
 ) const
 {
-    shareCells_.setSize(parcels.size());
-    shareWeights_.setSize(parcels.size());
-    forAll(shareCells_, k)
+    shareStart_.setSize(parcels.size() + 1);
+    shareCell_.clear();
+    shareWeight_.clear();
+    forAll(parcels.x, k)
     {
-        shareCells_[k].clear();
-        shareWeights_[k].clear();
+        shareStart_[k] = shareCell_.size();
+        addShares(parcels, exchange, k);
     }
-    addShares(parcels, exchange);
+    shareStart_[parcels.size()] = shareCell_.size();
 
     scalarField Vs(mesh_.nCells(), 0);
     addSolidVolume(parcels, exchange, Vs);
@@ -123,17 +124,15 @@ void Foam::granular::voidFractionModel::atParticles
 void Foam::granular::voidFractionModel::addShares
 (
     const granularParcels& parcels,
-    const particleExchange&
+    const particleExchange&,
+    const label k
 ) const
 {
-    forAll(parcels.x, k)
+    const label c = parcels.cell[k];
+    if (parcels.owned[k] && c >= 0)
     {
-        const label c = parcels.cell[k];
-        if (parcels.owned[k] && c >= 0)
-        {
-            shareCells_[k].append(c);
-            shareWeights_[k].append(1.0);
-        }
+        shareCell_.append(c);
+        shareWeight_.append(1.0);
     }
 }
 
@@ -150,10 +149,9 @@ void Foam::granular::voidFractionModel::readThroughShares
     forAll(fp, k)
     {
         fp[k] = Zero;
-        const labelList& cs = shareCells_[k];
-        forAll(cs, i)
+        for (label i = shareStart_[k]; i < shareStart_[k + 1]; ++i)
         {
-            fp[k] += shareWeights_[k][i]*f[cs[i]];
+            fp[k] += shareWeight_[i]*f[shareCell_[i]];
         }
     }
     if (spreadsDrag())

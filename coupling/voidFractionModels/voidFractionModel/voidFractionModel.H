@@ -20,6 +20,7 @@ Description
 #include "volFields.H"
 #include "runTimeSelectionTables.H"
 #include "granularParcels.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -38,20 +39,39 @@ protected:
     //- Per parcel (owned and halo copies) the cells of this rank it
     //  exchanges drag with and their weights, filled once per coupling
     //  step by update: the porosity, the drag and the field reads all use
-    //  this one store
-    mutable labelListList shareCells_;
-    mutable scalarListList shareWeights_;
+    //  this one store. Flat (parcel k's shares are entries
+    //  shareStart_[k] to shareStart_[k+1]) so that a step allocates
+    //  nothing per particle.
+    mutable DynamicList<label> shareStart_;
+    mutable DynamicList<label> shareCell_;
+    mutable DynamicList<scalar> shareWeight_;
 
-    //- Append each parcel's shares to the (emptied) store. Default: the
-    //  own cell with weight 1 for owned parcels (SPEC eq. 5), none for
-    //  halo copies. A spreading model (divided) lists, for owned parcels
-    //  and halo copies alike, the shares in this rank's cells; the
-    //  partial sums are completed by particleExchange::sumOverCopies.
+    //- Append parcel k's shares to the store. Default: the own cell with
+    //  weight 1 for an owned parcel (SPEC eq. 5), none for a halo copy. A
+    //  spreading model (divided) lists, for owned parcels and halo copies
+    //  alike, the shares in this rank's cells; the partial sums are
+    //  completed by particleExchange::sumOverCopies.
     virtual void addShares
     (
         const granularParcels& parcels,
-        const particleExchange& exchange
+        const particleExchange& exchange,
+        const label k
     ) const;
+
+    //- Add w to parcel k's share of cell c (a new entry if it has none)
+    void addShare(const label k, const label c, const scalar w) const
+    {
+        for (label i = shareStart_[k]; i < shareCell_.size(); ++i)
+        {
+            if (shareCell_[i] == c)
+            {
+                shareWeight_[i] += w;
+                return;
+            }
+        }
+        shareCell_.append(c);
+        shareWeight_.append(w);
+    }
 
 public:
     TypeName("voidFractionModel");
@@ -124,13 +144,15 @@ public:
         vectorField& fp
     ) const;
 
-    //- The drag shares of the last update (see shareCells_): the drag
+    //- The drag shares of the last update (see shareStart_): the drag
     //  reads the fluid velocity through them and deposits its coefficient
     //  through the same weights, so the exchange stays equal and opposite
     //  (SPEC eq. 5) while the drag coefficient field is as smooth as the
-    //  porosity
-    const labelListList& shareCells() const { return shareCells_; }
-    const scalarListList& shareWeights() const { return shareWeights_; }
+    //  porosity. Parcel k's: i from shareBegin(k) to shareEnd(k).
+    label shareBegin(const label k) const { return shareStart_[k]; }
+    label shareEnd(const label k) const { return shareStart_[k + 1]; }
+    label shareCell(const label i) const { return shareCell_[i]; }
+    scalar shareWeight(const label i) const { return shareWeight_[i]; }
 
     //- f read at every parcel through its shares, completed over the
     //  copies of a spreading model: every copy holds the full value

@@ -107,12 +107,12 @@ def bed_porosity_drag_only(us, d, rho_p, rho, mu):
                   0.2, 0.999999)
 
 
-def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="Rowe"):
+def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="RZ1954"):
     """Richardson-Zaki: us = vt eps^n, n from the terminal Reynolds number.
-    correlation: "Rowe" (1987: n = (4.7 + 0.41 Re^0.75)/(1 + 0.175 Re^0.75),
-    the smooth fit used for the targets) or "RZ1954" (Richardson and Zaki's
-    own piecewise n(Re_t), no wall: 4.65 / 4.35 Re^-0.03 / 4.45 Re^-0.1 /
-    2.39 below 0.2 / 1 / 500 / above). Near minimum fluidization the two
+    correlation: "RZ1954" (Richardson and Zaki's own piecewise n(Re_t), no
+    wall: 4.65 / 4.35 Re^-0.03 / 4.45 Re^-0.1 / 2.39 below 0.2 / 1 / 500 /
+    above; the validation target) or "Rowe" (1987 smooth fit of the same
+    data: n = (4.7 + 0.41 Re^0.75)/(1 + 0.175 Re^0.75)). Near minimum fluidization the two
     differ by several per cent in eps (3 % for 1 mm glass in water at
     0.01 m/s), a spread of the reference itself."""
     vt = terminal_slip(d, rho_p, rho, mu)
