@@ -52,6 +52,35 @@ class TestStandardError(unittest.TestCase):
         x = ar1(100000, 0.9, 1.0, 1, seed=3)[:, 0]
         self.assertAlmostEqual(stats.integrated_autocorr_time(x) / 19.0, 1.0, delta=0.2)
 
+    def test_short_strongly_correlated_series(self):
+        # the conveying case: 900 flow-rate samples with tau_int about 40
+        # (AR(1), phi = 0.95, tau = 39). 20 fixed batches of 45 samples
+        # give SEs about 20 % low; batches of >= 5 tau_int (at least 4)
+        # must average within 10 % of the true SE (the spread of 400
+        # replicate means) and cover the true mean with +/- 2 SE in at
+        # least 88 % of the replicates (few batches: a t-like tail).
+        n, phi, reps = 900, 0.95, 400
+        x = ar1(n, phi, 1.0, reps, seed=11)
+        true_se = float(np.std(x.mean(axis=0), ddof=1))
+        t = np.arange(n) * 0.01
+        # offset 100 and a wide band: the detector keeps the whole series
+        res = [stats.steady_state(t, 100.0 + x[:, r], method="band", band=1.0)
+               for r in range(reps)]
+        self.assertTrue(all(r["index"] == 0 for r in res))  # the whole series kept
+        se = np.array([r["se"] for r in res])
+        self.assertAlmostEqual(se.mean() / true_se, 1.0, delta=0.10)
+        cover = np.mean(np.abs(x.mean(axis=0)) < 2.0 * se)
+        self.assertGreater(cover, 0.88)
+        self.assertTrue(all(4 <= r["n_batches"] <= 20 for r in res))
+        fixed = np.mean([stats.batch_means_se(x[:, r], 20)[1] for r in range(reps)])
+        self.assertLess(fixed / true_se, 0.85)
+
+    def test_batches_for(self):
+        self.assertEqual(stats.batches_for(20000, 19.0), 20)  # long series: 20
+        self.assertEqual(stats.batches_for(900, 30.0), 6)     # 900 / 150
+        self.assertEqual(stats.batches_for(900, 130.0), 4)    # floor of 4
+        self.assertEqual(stats.batches_for(900, float("nan")), 20)
+
     def test_short_series(self):
         m, se, bs = stats.batch_means_se([1.0], 20)
         self.assertEqual(m, 1.0)

@@ -63,18 +63,30 @@ def write_summary(out, table):
              "cross-section (kg/s) with its standard error; Q*: Q divided by the",
              "rate if every particle moved at the gas inlet velocity; t_s: time to",
              "steady state (s, from the start, settling included); wall: the run's",
-             "wall time (s, shared with a second run on this 2-core machine).", ""]
+             "wall time (s, shared with a second run on this 2-core machine).",
+             "SE: batch means over batches of at least 5 integrated autocorrelation",
+             "times (at least 4 batches; `nb` their number, `tau` the autocorrelation",
+             "time in samples of 0.01 s). Rows with `nb` = 20* were collected before",
+             "this rule, with 20 fixed batches, from runs whose series are not on this",
+             "machine: where tau exceeded the batch size their SE is low (by 1.1-2.4x",
+             "on the runs recomputed). `steady` no: the MSER truncation reached",
+             "mid-run, the flow may still drift (Q is then the mean of the second half).", ""]
     for stage, rows in table.items():
         lines += ["## %s" % stage, "",
-                  "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | SE | Q* | t_s (s) | wall (s) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | SE | nb | tau "
+                  "| steady | Q* | t_s (s) | wall (s) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in sorted(rows, key=lambda r: (float(r.get("nParticles", 0) or 0),
                                              float(r.get("Ugas", 0) or 0), r["case"])):
-            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["case"], r.get("alpha", ""), r.get("Ugas", ""), r.get("friction", ""),
-                r.get("restitution", ""), r.get("regime", ""), _f(r.get("flowRate"), "%.4g"),
-                _f(r.get("flowRateSE"), "%.2g"), _f(r.get("flowRateStar"), "%.3f"),
-                _f(r.get("tSteady"), "%.2f"), _f(r.get("wall_time"), "%.0f")))
+            ok = {"True": "yes", "False": "**no**"}.get(str(r.get("steadyOk", "")), "")
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
+                         % (r["case"], r.get("alpha", ""), r.get("Ugas", ""),
+                            r.get("friction", ""), r.get("restitution", ""),
+                            r.get("regime", ""), _f(r.get("flowRate"), "%.4g"),
+                            _f(r.get("flowRateSE"), "%.2g"), r.get("seBatches") or "20*",
+                            _f(r.get("tauInt"), "%.0f"), ok,
+                            _f(r.get("flowRateStar"), "%.3f"), _f(r.get("tSteady"), "%.2f"),
+                            _f(r.get("wall_time"), "%.0f")))
         lines.append("")
     for par in ("friction", "restitution"):
         md = os.path.join(out, "sensitivity_%s.md" % par)

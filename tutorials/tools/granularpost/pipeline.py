@@ -85,7 +85,7 @@ def flow_rate_step(case, outdir=None, ugas=None, method="mser", n_batches=20,
     if st.get("index") is not None:
         qs = ser["Qstar"][st["index"]:]
         if np.all(np.isfinite(qs)):
-            m, se, _ = stats.batch_means_se(qs, n_batches)
+            m, se, _ = stats.batch_means_se(qs, st.get("n_batches", n_batches))
             st["mean_star"], st["se_star"] = m, se
         else:
             st["mean_star"], st["se_star"] = float("nan"), float("nan")
@@ -188,7 +188,8 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
     t_dev = st["t_steady"] if math.isfinite(st.get("t_steady", float("nan"))) else \
         float(case.params.get("settleTime", 0.0))
     summary["steady_state"] = {k: st.get(k) for k in ("t_steady", "mean", "se", "mean_star",
-                                                      "se_star", "ok", "warning", "n")}
+                                                      "se_star", "ok", "warning", "n",
+                                                      "n_batches", "tau_int")}
     log("flow rate: steady from t = %.4g s, Q = %.5g +/- %.2g kg/s (Q* = %.4g +/- %.2g) %s"
         % (st["t_steady"], st["mean"], st["se"], st.get("mean_star", float("nan")),
            st.get("se_star", float("nan")), st["warning"]))

@@ -151,8 +151,11 @@ def plot_pressure(pr, path, title="", max_lines=8):
 # sweep plots
 # --------------------------------------------------------------------------
 def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="flowRate"):
-    """alpha x gas velocity with one marker per regime."""
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    """alpha x gas velocity with one marker per regime; the annotation
+    (steady flow rate) carries a dagger where the flow was not found
+    steady (steadyOk false)."""
+    fig, ax = plt.subplots(figsize=(7.4, 4.5))
+    unsteady = False
     seen = set()
     for r in rows:
         reg = str(r.get("regime", "unknown") or "unknown")
@@ -161,11 +164,20 @@ def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="flo
                    label=None if reg in seen else reg, edgecolors="k", linewidths=0.5)
         seen.add(reg)
         if annotate and isinstance(r.get(annotate), float) and math.isfinite(r[annotate]):
-            ax.annotate("%.3g" % r[annotate], (r[xkey], r[ykey]), textcoords="offset points",
-                        xytext=(6, 4), fontsize=6)
+            flag = str(r.get("steadyOk", "")).lower() in ("false", "0")
+            unsteady |= flag
+            ax.annotate("%.3g%s" % (r[annotate], " \u2020" if flag else ""), (r[xkey], r[ykey]),
+                        textcoords="offset points", xytext=(6, 4), fontsize=6)
     ax.set_xlabel("solid concentration  alpha" if xkey == "alpha" else xkey)
     ax.set_ylabel("gas velocity (m/s)" if ykey == "Ugas" else ykey)
-    ax.legend(fontsize=8, loc="best")
+    ax.margins(x=0.08, y=0.08)
+    # outside the axes: inside, it hides markers of a full grid
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    if annotate:
+        ax.text(1.02, 0.0, "numbers: %s%s" % (
+            "steady Q (kg/s)" if annotate == "flowRate" else annotate,
+            "\n\u2020 not steady\nwithin the run" if unsteady else ""),
+            transform=ax.transAxes, fontsize=7, va="bottom")
     ax.grid(alpha=0.3)
     ax.set_title(title or "phase diagram", fontsize=9)
     fig.tight_layout()

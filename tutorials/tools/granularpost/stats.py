@@ -171,10 +171,24 @@ def steady_state(t, y, t_start=None, method="mser", m=5, band=0.05, n_batches=20
     else:
         raise ValueError("unknown method %r" % method)
     kept = ys[k:]
-    mean, se, bs = batch_means_se(kept, n_batches=n_batches)
     tau = integrated_autocorr_time(kept) if len(kept) > 10 else float("nan")
+    nb = batches_for(len(kept), tau, n_batches)
+    mean, se, bs = batch_means_se(kept, n_batches=nb)
     if bs < 5 * tau:
         warn.append("batch size %d < 5 tau_int (%.1f samples): SE may be low" % (bs, tau))
     res.update(t_steady=float(ts[k]), index=idx0 + k, mean=mean, se=se, n=len(kept),
-               batch_size=bs, tau_int=float(tau), ok=bool(ok), warning="; ".join(warn))
+               batch_size=bs, n_batches=nb, tau_int=float(tau), ok=bool(ok),
+               warning="; ".join(warn))
     return res
+
+
+def batches_for(n, tau, max_batches=20, min_batches=4):
+    """Number of batch means for n samples of integrated autocorrelation
+    time tau: batches of at least 5 tau where the series allows, so that
+    the batch means are nearly independent (20 fixed batches of a 10 s
+    flow-rate series with tau of 30-130 samples gave SEs low by a factor
+    up to 2), but never fewer than min_batches (the SE of 2-3 batch means
+    is itself too noisy to use)."""
+    if not math.isfinite(tau) or tau <= 0:
+        return max_batches
+    return int(max(min_batches, min(max_batches, n // (5.0 * tau))))

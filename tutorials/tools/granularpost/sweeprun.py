@@ -395,7 +395,9 @@ def collect(rundir, out_csv=None, post=True, log=print):
                 ss = s.get("steady_state", {})
                 rec.update(flowRate=ss.get("mean"), flowRateSE=ss.get("se"),
                            flowRateStar=ss.get("mean_star"), flowRateStarSE=ss.get("se_star"),
-                           tSteady=ss.get("t_steady"), regime=s.get("regime", ""))
+                           tSteady=ss.get("t_steady"), regime=s.get("regime", ""),
+                           steadyOk=ss.get("ok"), seBatches=ss.get("n_batches"),
+                           tauInt=ss.get("tau_int"))
             except Exception as e:  # noqa: BLE001
                 log("collect: post-processing %s failed: %s" % (r["case"], e))
                 rec["regime"] = "unknown"
