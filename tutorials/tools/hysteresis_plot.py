@@ -83,9 +83,10 @@ def main(argv=None):
     table = plots.hysteresis_plot(paths, out, plateaus=plateaus)
     if table:
         plots.write_csv(os.path.splitext(out)[0] + "_plateaus.csv",
-                        ["path", "Ugas", "Q_mean", "Q_se", "n"], table,
+                        ["path", "Ugas", "Q_mean", "Q_se", "n", "tau_int"], table,
                         header_comment="plateau means of the solid flow rate (kg/s), "
-                        "first 30 % of each plateau skipped; se naive (uncorrelated)")
+                        "first 30 % of each plateau skipped; se = sd sqrt(tau_int / n), "
+                        "tau_int (samples) from the residuals about the plateau means")
         for row in table:
             print("%-5s U = %5.2f m/s  Q = %.5g +/- %.2g kg/s" % row[:4])
     print("written %s" % out)

@@ -210,9 +210,10 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
     ax.set_title(title or "hysteresis", fontsize=9)
     table = []
     if plateaus:
+        from . import stats
         bx = axs[1, 0]
+        sels = {}
         for name, (t, q, u) in paths.items():
-            us, qs, es = [], [], []
             for a, b, U, pth in plateaus:
                 if pth != name:
                     continue
@@ -220,10 +221,20 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
                 a2 = a + 0.3 * (min(b, t[-1]) - a)
                 sel = (t >= a2) & (t < b)
                 if sel.sum() >= 2:
-                    us.append(U)
-                    qs.append(float(np.mean(q[sel])))
-                    es.append(float(np.std(q[sel], ddof=1) / math.sqrt(sel.sum())))
-                    table.append((name, U, qs[-1], es[-1], int(sel.sum())))
+                    sels.setdefault(name, []).append((U, sel))
+        # a plateau of 0.7 s holds a few autocorrelation times only: tau is
+        # estimated once from the residuals about every plateau's mean, and
+        # each SE is sd sqrt(tau / n) (the naive sd / sqrt(n) was low by
+        # sqrt(tau))
+        res = [paths[n][1][sel] - np.mean(paths[n][1][sel]) for n in sels for _, sel in sels[n]]
+        tau = stats.integrated_autocorr_time(np.concatenate(res)) if res else 1.0
+        for name, (t, q, u) in paths.items():
+            us, qs, es = [], [], []
+            for U, sel in sels.get(name, []):
+                us.append(U)
+                qs.append(float(np.mean(q[sel])))
+                es.append(float(np.std(q[sel], ddof=1) * math.sqrt(tau / sel.sum())))
+                table.append((name, U, qs[-1], es[-1], int(sel.sum()), tau))
             if us:
                 bx.errorbar(us, qs, yerr=es, fmt="o-", color=colors.get(name), label=name)
         bx.set_xlabel("gas velocity (m/s)")
