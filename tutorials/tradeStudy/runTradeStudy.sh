@@ -41,8 +41,16 @@ for s in $stages; do
     case $s in
     demStep) trade $V $B --run-dir "$gfRuns/demStep" --setting demStep --values 5,10,20,50,100,200 ;;
     stiffness) trade $V $B --run-dir "$gfRuns/stiffness" --setting stiffness --values 1e3,5e3,1e4,1e5 ;;
-    demPerFluid) trade $V $B --run-dir "$gfRuns/demPerFluid" --setting demPerFluid --values 5,10,20,40 ;;
-    courant) trade $V $B --run-dir "$gfRuns/courant" --setting courant --values 0.1,0.2,0.35,0.7 ;;
+    demPerFluid)
+        # at the case's DEM step (5e-6 s) these are fluid Courant numbers
+        # 0.035, 0.0875, 0.175, 0.35 (the default), 0.7: the table notes them
+        trade $V $B --run-dir "$gfRuns/demPerFluid" --setting demPerFluid --values 2,5,10,20,40 ;;
+    courant)
+        # With the DEM step held, the fluid step fixes both the Courant number
+        # and the DEM steps per fluid step: one axis, measured by the
+        # demPerFluid stage (its table gives Co of every point). A Courant
+        # study at another DEM step: trade_study.py --setting courant.
+        echo "runTradeStudy.sh: courant: the demPerFluid stage's runs (Co 0.035-0.7 at dt_DEM 5e-6 s)" ;;
     voidFraction)
         trade $V $B --run-dir "$gfRuns/voidFraction" --setting voidFraction \
             --values centre,neighbourhood,divided ;;

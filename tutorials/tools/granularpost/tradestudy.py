@@ -118,8 +118,12 @@ def edits_for(setting, value, params, path="caseParameters"):
         if abs(n - v) > 1e-9:
             raise SettingError("setting 'demPerFluid' takes a whole number, got '%s'" % value)
         dtd = dtf / ndem
-        return {"nDem": n, "dtFluid": "%.10g" % (n * dtd),
-                "note": "dtFluid %.4g s = %d x dt_DEM %.4g s" % (n * dtd, n, dtd)}
+        note = "dtFluid %.4g s = %d x dt_DEM %.4g s" % (n * dtd, n, dtd)
+        # at a fixed DEM step this is also the fluid Courant axis
+        if all(k in params for k in ("Ugas", "pipeLength", "nCellsY")):
+            dy = float(params["pipeLength"]) / float(params["nCellsY"])
+            note += " (Co %.3g)" % (float(params["Ugas"]) * n * dtd / dy)
+        return {"nDem": n, "dtFluid": "%.10g" % (n * dtd), "note": note}
     if setting == "courant":
         _need(params, ["Ugas", "pipeLength", "nCellsY"], setting, path)
         dy = float(params["pipeLength"]) / float(params["nCellsY"])
