@@ -68,8 +68,8 @@ def write_summary(out, table):
              "times (at least 4 batches; `nb` their number, `tau` the autocorrelation",
              "time in samples of 0.01 s). Rows with `nb` = 20* were collected before",
              "this rule, with 20 fixed batches, from runs whose series are not on this",
-             "machine: where tau exceeded the batch size their SE is low (by 1.1-2.4x",
-             "on the runs recomputed). `steady` no: the MSER truncation reached",
+             "machine: where tau exceeded the batch size their SE is low.",
+             "`steady` no: the MSER truncation reached",
              "mid-run, the flow may still drift (Q is then the mean of the second half).", ""]
     for stage, rows in table.items():
         lines += ["## %s" % stage, "",

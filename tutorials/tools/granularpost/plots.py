@@ -10,6 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from . import stats  # noqa: E402
+
 REGIME_STYLE = {
     "dispersed": ("o", "tab:blue"),
     "plug": ("s", "tab:red"),
@@ -210,7 +212,6 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
     ax.set_title(title or "hysteresis", fontsize=9)
     table = []
     if plateaus:
-        from . import stats
         bx = axs[1, 0]
         sels = {}
         for name, (t, q, u) in paths.items():

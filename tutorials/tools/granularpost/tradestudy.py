@@ -77,6 +77,11 @@ def contact_time(params):
     return math.pi * math.sqrt(0.5 * m / float(params["kn"]))
 
 
+def courant_number(params, dt):
+    """Nominal fluid Courant number Ugas dt / dy (axial cell size)."""
+    return float(params["Ugas"]) * dt / (float(params["pipeLength"]) / float(params["nCellsY"]))
+
+
 def edits_for(setting, value, params, path="caseParameters"):
     """The case edits of one value: a dict of caseParameters keys, plus keys
     of the form 'constant/couplingProperties:<entry>' for that file, and a
@@ -121,17 +126,16 @@ def edits_for(setting, value, params, path="caseParameters"):
         note = "dtFluid %.4g s = %d x dt_DEM %.4g s" % (n * dtd, n, dtd)
         # at a fixed DEM step this is also the fluid Courant axis
         if all(k in params for k in ("Ugas", "pipeLength", "nCellsY")):
-            dy = float(params["pipeLength"]) / float(params["nCellsY"])
-            note += " (Co %.3g)" % (float(params["Ugas"]) * n * dtd / dy)
+            note += " (Co %.3g)" % courant_number(params, n * dtd)
         return {"nDem": n, "dtFluid": "%.10g" % (n * dtd), "note": note}
     if setting == "courant":
         _need(params, ["Ugas", "pipeLength", "nCellsY"], setting, path)
-        dy = float(params["pipeLength"]) / float(params["nCellsY"])
         dtd = dtf / ndem
-        n = max(1, int(round(v * dy / float(params["Ugas"]) / dtd)))
+        # dtFluid for Courant v, rounded to whole DEM steps
+        n = max(1, int(round(v / courant_number(params, dtd))))
         return {"nDem": n, "dtFluid": "%.10g" % (n * dtd),
                 "note": "Co %.3g: dtFluid %.4g s = %d DEM steps"
-                % (float(params["Ugas"]) * n * dtd / dy, n * dtd, n)}
+                % (courant_number(params, n * dtd), n * dtd, n)}
     if setting == "cellSize":
         _need(params, ["pipeWidth", "pipeLength"], setting, path)
         h = v * 1e-3
