@@ -9,7 +9,8 @@
 #
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
-#           cellSize settling fluidizedBed post   (default: all)
+#           cellSize settling fluidizedBed fluidizedBedA defaults post
+#           (default: all)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
 #   directory does not redo them), an interrupted run continues from its
@@ -20,7 +21,7 @@ export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/caseFunctions"
 gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
-all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed post"
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults post"
 stages="${gfArgs[*]:-$all}"
 # every finished run's cost and metrics are kept in results/points/<stage>/
 # (committed), so a stage interrupted by the end of a machine's session is
@@ -64,6 +65,20 @@ for s in $stages; do
         trade --template "$GF_ROOT/tutorials/validation/fluidizedBed" --scene fluidizedBed \
             --command "./Allrun B:no:0.03" --run-dir "$gfRuns/fluidizedBed_demPerFluid" \
             --setting demPerFluid --values 5,10,20,40 ;;
+    fluidizedBedA)
+        # pairing A at 0.04 m/s: the validation point that missed its 3 %
+        # at the case's 20 DEM steps per fluid step
+        trade --template "$GF_ROOT/tutorials/validation/fluidizedBed" --scene fluidizedBed \
+            --command "./Allrun A:yes:0.04" --run-dir "$gfRuns/fluidizedBedA_demPerFluid" \
+            --setting demPerFluid --values 5,10,20,40 ;;
+    defaults)
+        # the settings chosen by the stages above, together: the divided
+        # void fraction (the only model within the limits of itself) at the
+        # cheapest coupling step within the limits (5e-5 s, 10 DEM steps of
+        # 5e-6 s), against the finest coupling step (1e-5 s) with the same
+        # model; the DEM step, stiffness and cells stay the case's
+        trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
+            --run-dir "$gfRuns/defaults" --setting demPerFluid --values 2,10 ;;
     post)
         mkdir -p results
         for f in "$gfRuns"/*/trade_*.{csv,md,png}; do

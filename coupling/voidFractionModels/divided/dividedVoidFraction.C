@@ -2,6 +2,7 @@
 #include "particleExchange.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
+#include "HashSet.H"
 
 namespace Foam
 {
@@ -22,8 +23,29 @@ Foam::granular::voidFractionModels::divided::divided
 )
 :
     voidFractionModel(mesh, coeffs),
-    localBb_(mesh.points(), false)
+    localBb_(mesh.points(), false),
+    cellBb_(mesh.nCells()),
+    boxCell_(mesh.nCells(), false),
+    pointNbrs_(mesh.nCells())
 {
+    forAll(cellBb_, celli)
+    {
+        labelHashSet nbrs;
+        for (const label pointi : mesh.cellPoints()[celli])
+        {
+            nbrs.insert(mesh.pointCells()[pointi]);
+        }
+        nbrs.erase(celli);
+        pointNbrs_[celli] = nbrs.sortedToc();
+
+        const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+        cellBb_[celli] = bb;
+        const scalar Vbb = cmptProduct(bb.span());
+        boxCell_[celli] =
+            mesh.cells()[celli].size() == 6
+         && mag(mesh.cellVolumes()[celli] - Vbb) <= 1e-9*Vbb;
+    }
+
     const label n = coeffs.lookupOrDefault<label>("nPerAxis", 4);
     if (n < 2 || n > 16)
     {
@@ -55,12 +77,23 @@ void Foam::granular::voidFractionModels::divided::addShares
     const scalar share = 1.0/offsets_.size();
     const scalar r = parcels.r[k];
     const label home = parcels.cell[k];
+    if
+    (
+        home >= 0 && boxCell_[home]
+     && cellBb_[home].contains(parcels.x[k] - vector::uniform(r))
+     && cellBb_[home].contains(parcels.x[k] + vector::uniform(r))
+    )
+    {
+        // the whole sphere in its own box cell: every sample is there
+        addShare(k, home, 1.0);
+        return;
+    }
     label hint = home;
     for (const vector& o : offsets_)
     {
         const point p = parcels.x[k] + r*o;
         label c = -1;
-        if (hint >= 0 && mesh_.pointInCell(p, hint, polyMesh::FACE_PLANES))
+        if (hint >= 0 && inCell(p, hint))
         {
             c = hint;
         }
@@ -70,7 +103,18 @@ void Foam::granular::voidFractionModels::divided::addShares
             {
                 for (const label nb : mesh_.cellCells()[hint])
                 {
-                    if (mesh_.pointInCell(p, nb, polyMesh::FACE_PLANES))
+                    if (inCell(p, nb))
+                    {
+                        c = nb;
+                        break;
+                    }
+                }
+            }
+            if (c < 0 && home >= 0)
+            {
+                for (const label nb : pointNbrs_[home])
+                {
+                    if (inCell(p, nb))
                     {
                         c = nb;
                         break;

@@ -38,6 +38,27 @@ class divided : public voidFractionModel
     //  a full cell search, findTet 16 % of a 2-rank liquid bed)
     boundBox localBb_;
 
+    //- Every cell's bounding box, and whether the cell is that box (an
+    //  axis-aligned hex: its volume fills the box). Locating the samples
+    //  with pointInCell was 35 % of a liquid bed's CPU (4.4 of 12.5 s),
+    //  1.2 s with the box tests and pointNbrs_, the shares bit for bit the
+    //  same; a box test is six comparisons. Other cells (a round pipe's
+    //  O-grid) keep the face-plane test.
+    List<boundBox> cellBb_;
+    boolList boxCell_;
+
+    //- The cells sharing a point with each cell: a sample across an edge
+    //  or a corner of the hint cell is in none of its face neighbours, and
+    //  the octree search for it (findTet) was 14 % of a liquid bed's run
+    labelListList pointNbrs_;
+
+    bool inCell(const point& p, const label celli) const
+    {
+        return boxCell_[celli]
+            ? cellBb_[celli].contains(p)
+            : mesh_.pointInCell(p, celli, polyMesh::FACE_PLANES);
+    }
+
     //- Locates every sample point (the model's cost): a point in this
     //  rank's cells is that cell's share, a point past the mesh (a wall
     //  overlap) the centre's cell's; a point in another rank's cells is
