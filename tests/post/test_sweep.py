@@ -183,6 +183,31 @@ class SweepTest(_util.TmpDirCase):
         self.assertIn("1 collected earlier", r.stdout)
         self.assertNotIn("nParticles500_Ugas14", self.status())
 
+    def test_fixed_edits_not_in_the_name(self):
+        # a study pinned to settings other than the template's defaults:
+        # the pins are written into every case (caseParameters and another
+        # file), leave the names alone, and a --set of the same key wins
+        os.makedirs(os.path.join(self.template, "constant"))
+        with open(os.path.join(self.template, "constant", "couplingProperties"), "w") as fh:
+            fh.write("voidFractionModel   divided;\n")
+        r = self.sweep("--fixed", "friction=0.5", "--fixed", "Ugas=99",
+                       "--fixed", "constant/couplingProperties:voidFractionModel=centre",
+                       sets=("nParticles=500", "Ugas=14"), jobs=1)
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        self.assertEqual(list(self.status()), ["nParticles500_Ugas14"])
+        case = os.path.join(self.rundir, "nParticles500_Ugas14")
+        txt = open(os.path.join(case, "caseParameters")).read()
+        self.assertIn("friction 0.5;", txt)
+        self.assertIn("Ugas 14;", txt)
+        self.assertNotIn("99", txt)
+        self.assertIn("voidFractionModel centre;",
+                      " ".join(open(os.path.join(case, "constant",
+                                                 "couplingProperties")).read().split()))
+        # a pin into a file the template lacks is refused before any run
+        r = self.sweep("--fixed", "constant/nothing:x=1", sets=("nParticles=700",), jobs=1)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("constant/nothing not found", r.stderr)
+
     def test_failed_points(self):
         flag = os.path.join(self.tmp, "fail")
         open(flag, "w").close()

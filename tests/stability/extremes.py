@@ -103,10 +103,12 @@ GROUPS = {
         # t_c/2: beyond the suite's limit t_c/3 -> refused before any step
         ("tc2", BOX, dict(UNDRIVEN, endTime=0.01, **box_dt(2, 2)),
          {"expect_refusal": r"t_c/2\b.*refuses dt > t_c/3 = [0-9.e-]+ s.*Set the DEM timestep"}),
-        # explicit momentum coupling at the conveying step: the gas relaxes
-        # towards the packed bed faster than forward Euler can follow
-        ("explicit", PIPE, dict(Ugas=14, settleTime=0.05, endTime=0.01, writeInterval=0.01),
-         {"coupling": {"momentumCoupling": "explicit"},
+        # explicit momentum coupling at the conveying step of the study
+        # (1e-4 s, neighbourhood void fraction): the gas relaxes towards the
+        # packed bed faster than forward Euler can follow
+        ("explicit", PIPE, dict(Ugas=14, settleTime=0.05, endTime=0.01, writeInterval=0.01,
+                                dtFluid=1e-4, nDem=20),
+         {"coupling": {"momentumCoupling": "explicit", "voidFractionModel": "neighbourhood"},
           "expect_refusal": r"explicit momentum coupling is unstable .* needs dt < 1/rate = [0-9.e-]+ s.*momentumCoupling implicit"}),
     ],
 }

@@ -32,8 +32,13 @@ sweep() {
     "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post \
         --collected "$here/results/${stage}_sweep.csv" "$@"
 }
-V="--template $here/verticalPipe"
-H="--template $here/horizontalPipe"
+# The committed study ran at the coupling step 1e-4 s (20 DEM steps) with
+# the neighbourhood void fraction, the cases' defaults until the trade
+# study (tutorials/tradeStudy) put them 4.3 % and 3.6 % off in flow rate;
+# the pins keep these results reproducible, and the case names unchanged
+P="--fixed dtFluid=1e-4 --fixed constant/couplingProperties:voidFractionModel=neighbourhood"
+V="--template $here/verticalPipe $P --fixed nDem=20"
+H="--template $here/horizontalPipe $P --fixed nDem=20"
 # the base point of the hysteresis, sensitivity and time-step runs
 B="--set nParticles=1000 --set Ugas=14"
 
@@ -54,7 +59,8 @@ for s in $stages; do
         sweep horizontal $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
             --set Ugas=10,20,30 --set endTime=10 ;;
     timestep)
-        sweep timestep $V --run-dir "$runs/timestep" $B --set nDem=100 --set endTime=10 ;;
+        sweep timestep --template "$here/verticalPipe" $P --run-dir "$runs/timestep" $B \
+            --set nDem=100 --set endTime=10 ;;
     post)
         "$GF_PYTHON" "$here/collectStudy.py" "$runs" results ;;
     *)

@@ -10,13 +10,15 @@ wall time of every point into <rundir>/sweep_results.csv.
 Example:
   sweep.py --template tutorials/verticalConveying --run-dir runs/vertical \\
       --set nParticles=500,1000,1500,2000 --set Ugas=14,18,22 -j 2 --post
+--fixed KEY=VALUE edits every case without entering its name (settings a
+study is pinned to, so that changed defaults do not re-run or alter it).
 """
 import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import sweeprun  # noqa: E402
+from granularpost import sweeprun, tradestudy  # noqa: E402
 
 
 def main(argv=None):
@@ -26,6 +28,11 @@ def main(argv=None):
     ap.add_argument("--run-dir", required=True, help="directory holding the sweep's cases")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...",
                     help="caseParameters key and its values (repeat; grid = product)")
+    ap.add_argument("--fixed", action="append", default=[], metavar="KEY=VALUE",
+                    help="edit written into every case but not part of its name (repeat); "
+                         "KEY a caseParameters key or FILE:ENTRY, e.g. "
+                         "constant/couplingProperties:voidFractionModel; a --set of the "
+                         "same key wins")
     ap.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1,
                     help="cases run at once (default: number of cores, %(default)s)")
     ap.add_argument("--prefix", default="", help="prefix of the case names")
@@ -52,13 +59,26 @@ def main(argv=None):
         if not a.template or not a.set:
             ap.error("--template and at least one --set are needed (or --post-only)")
         sets = sweeprun.parse_set(a.set)
+        fixed = {}
+        for f in a.fixed:
+            k, eq, v = f.partition("=")
+            if not k or not eq or not v:
+                ap.error("--fixed %r: expected KEY=VALUE" % f)
+            f_, sep, entry = k.partition(":")
+            if sep and not os.path.isfile(os.path.join(a.template, f_)):
+                ap.error("--fixed %r: %s not found in the template %s" % (f, f_, a.template))
+            fixed[k] = v
+        edit = None
+        if fixed:
+            def edit(dst, point):
+                return tradestudy.apply_edits(dst, dict(fixed, **dict(point)))
         if a.list:
             for p in sweeprun.grid(sets):
                 print(sweeprun.case_name(p, a.prefix))
             return 0
         sw = sweeprun.Sweep(a.template, a.run_dir, sets, jobs=a.jobs, prefix=a.prefix,
                             command=a.command, skip_failed=a.skip_failed, clean=a.clean,
-                            timeout=a.timeout,
+                            timeout=a.timeout, edit=edit,
                             collected=sweeprun.collected_cases(a.collected))
         summ = sweeprun.run_until_interrupted(sw)
         if summ is None:

@@ -85,9 +85,10 @@ def main(argv=None):
         return 2
 
     def edit(dst, point):
-        v = dict(point)[a.setting]
-        e = dict(edits[v])
-        e.update(fixed)
+        # the setting's own edits win over --set (a study pinned to a fluid
+        # step still varies it when that is the setting)
+        e = dict(fixed)
+        e.update(edits[dict(point)[a.setting]])
         return T.apply_edits(dst, e, a.params_file)
 
     if not a.collect_only:

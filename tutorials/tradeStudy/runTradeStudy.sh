@@ -37,15 +37,20 @@ trade() {
         --archive "$here/results/points/$(basename "$rd")" "$@"
 }
 V="--template $GF_ROOT/tutorials/pneumaticConveying/verticalPipe --scene conveying"
-B="--set nParticles=1000 --set Ugas=14 --set endTime=5"
+# The conveying stages ran about the cases' settings before this study
+# changed them (coupling step 1e-4 s = 20 DEM steps of 5e-6 s, the
+# neighbourhood void fraction): pinned, so that every stage varies one
+# setting about the same point and the archived points stay valid
+B="--set nParticles=1000 --set Ugas=14 --set endTime=5 --set dtFluid=1e-4 --set nDem=20"
+NB="--set constant/couplingProperties:voidFractionModel=neighbourhood"
 for s in $stages; do
     case $s in
-    demStep) trade $V $B --run-dir "$gfRuns/demStep" --setting demStep --values 5,10,20,50,100,200 ;;
-    stiffness) trade $V $B --run-dir "$gfRuns/stiffness" --setting stiffness --values 1e3,5e3,1e4,1e5 ;;
+    demStep) trade $V $B $NB --run-dir "$gfRuns/demStep" --setting demStep --values 5,10,20,50,100,200 ;;
+    stiffness) trade $V $B $NB --run-dir "$gfRuns/stiffness" --setting stiffness --values 1e3,5e3,1e4,1e5 ;;
     demPerFluid)
         # at the case's DEM step (5e-6 s) these are fluid Courant numbers
         # 0.035, 0.0875, 0.175, 0.35 (the default), 0.7: the table notes them
-        trade $V $B --run-dir "$gfRuns/demPerFluid" --setting demPerFluid --values 2,5,10,20,40 ;;
+        trade $V $B $NB --run-dir "$gfRuns/demPerFluid" --setting demPerFluid --values 2,5,10,20,40 ;;
     courant)
         # With the DEM step held, the fluid step fixes both the Courant number
         # and the DEM steps per fluid step: one axis, measured by the
@@ -55,8 +60,8 @@ for s in $stages; do
     voidFraction)
         trade $V $B --run-dir "$gfRuns/voidFraction" --setting voidFraction \
             --values centre,neighbourhood,divided ;;
-    coupling) trade $V $B --run-dir "$gfRuns/coupling" --setting coupling --values implicit,explicit ;;
-    cellSize) trade $V $B --run-dir "$gfRuns/cellSize" --setting cellSize --values 2,4,8 ;;
+    coupling) trade $V $B $NB --run-dir "$gfRuns/coupling" --setting coupling --values implicit,explicit ;;
+    cellSize) trade $V $B $NB --run-dir "$gfRuns/cellSize" --setting cellSize --values 2,4,8 ;;
     settling)
         trade --template "$GF_ROOT/tutorials/validation/settlingSphere" --scene settling \
             --params-file caseParameters.air --command "./Allrun air" \
