@@ -116,6 +116,34 @@ class ErrorsTest(_util.TmpDirCase):
         self.assertIsNone(T.cheapest_within(rows, {"flowRateError": -1}))
 
 
+class CostTest(_util.TmpDirCase):
+    def log(self, name, t0, t1, report=None):
+        lines = ["Progress: t = %g s (0 %%), wall 0 s, ETA 0 s, continuity 0" % t0,
+                 "Progress: t = %g s (60 %%), wall 240 s, ETA 9 s, continuity 0" % t1]
+        if report:
+            lines.append("Coupling timing (max over ranks) after 20 coupling steps, wall "
+                         "%g s, cpu (all ranks) %g s:" % report)
+        with open(os.path.join(self.tmp, name), "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+
+    def test_killed_segment_costed_at_the_reported_rate(self):
+        # segment 1 killed at t = 3.05 s before its report; segment 2 resumed
+        # from the write at 3.0 s and reported 100 CPU s for 2 s: 50 CPU s per
+        # simulated second, so 3.05 s more are 152.5 CPU s (wall from the
+        # killed segment's last progress line)
+        self.log("log.voidFractionPimpleFoam.1", 0.0, 3.05)
+        self.log("log.voidFractionPimpleFoam", 3.0, 5.0, report=(120, 100))
+        cpu, wall, n = T.solver_cost(self.tmp, detail=True)
+        self.assertAlmostEqual(cpu, 252.5, places=6)
+        self.assertAlmostEqual(wall, 360.0, places=6)
+        self.assertEqual(n, 1)
+        self.assertEqual(T.solver_cost(self.tmp), (cpu, wall))
+
+    def test_no_report_at_all_is_no_cost(self):
+        self.log("log.voidFractionPimpleFoam", 0.0, 3.05)
+        self.assertIsNone(T.solver_cost(self.tmp))
+
+
 class CommandTest(_util.TmpDirCase):
     def fake_template(self):
         """A case template whose Allrun is FAKE_ALLRUN."""

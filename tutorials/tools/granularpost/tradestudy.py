@@ -179,16 +179,41 @@ _TIMING = re.compile(r"^Coupling timing .* wall ([0-9.eE+-]+) s(?:, cpu \(all ra
                      r"([0-9.eE+-]+) s)?:", re.M)
 
 
-def solver_cost(case, solver="voidFractionPimpleFoam"):
+_PROGRESS = re.compile(r"^Progress: t = ([0-9.eE+-]+) s .*?wall ([0-9.eE+-]+) s", re.M)
+
+
+def _progress_span(log):
+    """(first, last) simulated time and the last wall figure of the
+    progress lines of one log segment, or None."""
+    first = last = wall = None
+    with open(log, "rb") as fh:
+        head = fh.read(1 << 20).decode(errors="replace")
+        m = _PROGRESS.search(head)
+        if m:
+            first = float(m.group(1))
+        fh.seek(max(0, os.path.getsize(log) - (1 << 20)))
+        for m in _PROGRESS.finditer(fh.read().decode(errors="replace")):
+            last, wall = float(m.group(1)), float(m.group(2))
+    return None if first is None or last is None else (first, last, wall)
+
+
+def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
     """(cpu_s, wall_s) of the coupled loop from the coupling's timing report,
     summed over the log segments (a restarted run keeps the earlier ones as
     log.<solver>.<k>) and over the runs of a multi-run case (run-*/); cpu is
-    None when a log predates the cpu figure; None when no log reports."""
+    None when a log predates the cpu figure; None when no log reports.
+
+    A segment killed before its report (the end of a machine's session)
+    is costed at the CPU per simulated second of the case's reported
+    segments over the simulated time its progress lines cover, its wall
+    from its last progress line; detail=True adds the number of segments
+    so estimated."""
     cpu = wall = 0.0
     found, have_cpu = False, True
     logs = (glob.glob(os.path.join(case, "log." + solver)) +
             glob.glob(os.path.join(case, "log." + solver + ".[0-9]*")) +
             glob.glob(os.path.join(case, "run-*", "log." + solver)))
+    unreported, rep_span = [], 0.0
     for log in logs:
         # the report closes the log, which runs to many MB over a 10 s case
         with open(log, "rb") as fh:
@@ -197,6 +222,7 @@ def solver_cost(case, solver="voidFractionPimpleFoam"):
         last = None
         for m in _TIMING.finditer(tail):
             last = m
+        span = _progress_span(log)
         if last:
             found = True
             wall += float(last.group(1))
@@ -204,9 +230,21 @@ def solver_cost(case, solver="voidFractionPimpleFoam"):
                 have_cpu = False
             else:
                 cpu += float(last.group(2))
+            if span:
+                rep_span += span[1] - span[0]
+        elif span and span[1] > span[0]:
+            unreported.append(span)
     if not found:
         return None
-    return (cpu if have_cpu else None), wall
+    n_est = 0
+    if unreported and have_cpu and rep_span > 0:
+        rate = cpu / rep_span
+        for first, lastt, w in unreported:
+            cpu += rate * (lastt - first)
+            wall += w or 0.0
+            n_est += 1
+    out = ((cpu if have_cpu else None), wall)
+    return out + (n_est,) if detail else out
 
 
 # --------------------------------------------------------------- metrics
@@ -337,6 +375,7 @@ def archive_run(archive, name, row, metrics):
     os.makedirs(archive, exist_ok=True)
     rec = {"value": row["value"], "status": "done", "cpu": row.get("cpu"),
            "wall": row.get("wall"), "cpu_is_wall": bool(row.get("cpu_is_wall")),
+           "cpu_estimated": int(row.get("cpu_estimated") or 0),
            "metrics": metrics}
     tmp = os.path.join(archive, name + ".json.tmp")
     with open(tmp, "w") as fh:
@@ -362,8 +401,8 @@ def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
         st = status.get(name, {})
         row = {"value": v, "case": name, "status": st.get("status", "missing"),
                "note": edits[v].get("note", ""), "reference": v == ref}
-        cost = solver_cost(case) if os.path.isdir(case) else None
-        row["cpu"], row["wall"] = cost if cost else (None, None)
+        cost = solver_cost(case, detail=True) if os.path.isdir(case) else None
+        row["cpu"], row["wall"], row["cpu_estimated"] = cost if cost else (None, None, 0)
         if row["cpu"] is None and row["wall"] is not None:
             row["cpu_is_wall"] = True
             row["cpu"] = row["wall"]
@@ -377,7 +416,8 @@ def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
         kept = archived(archive, name) if row["status"] != "done" else None
         if kept:
             row.update(status="done", cpu=kept.get("cpu"), wall=kept.get("wall"),
-                       cpu_is_wall=kept.get("cpu_is_wall", False))
+                       cpu_is_wall=kept.get("cpu_is_wall", False),
+                       cpu_estimated=kept.get("cpu_estimated", 0))
             metrics[v] = kept["metrics"]
             if scene == "settling":
                 metrics[v]["history"] = tuple(metrics[v]["history"])
@@ -424,6 +464,10 @@ def write_outputs(rundir, scene, setting, rows, ref, limits):
              "Chosen: the cheapest value with %s." % (
                  " (wall s where the log has no CPU figure)"
                  if any(r.get("cpu_is_wall") for r in rows) else "", lim), ""]
+    if any(r.get("cpu_estimated") for r in rows):
+        lines[-1:-1] = ["", "Costs marked ~ include a log segment killed before its timing "
+                        "report (the run resumed from its last write): that segment is "
+                        "costed at the CPU per simulated second of the reported ones."]
     head = ["value", "numerics", "status", "cost (s)", "speedup"] + \
         [k.replace("Error", " err %").replace("Noise", " noise %") for k in ERROR_KEYS[scene]] + \
         ["Pareto", "chosen"]
@@ -431,7 +475,8 @@ def write_outputs(rundir, scene, setting, rows, ref, limits):
     lines.append("|" + "---|" * len(head))
     for r in rows:
         cells = [r["value"] + (" (ref)" if r["reference"] else ""), r["note"], r["status"],
-                 _f(r.get("cpu"), "%.1f"), _f(r.get("speedup"), "%.2f")]
+                 ("~" if r.get("cpu_estimated") else "") + _f(r.get("cpu"), "%.1f"),
+                 _f(r.get("speedup"), "%.2f")]
         cells += [_f(None if r.get(k) is None else 100 * r[k], "%.2f") for k in ERROR_KEYS[scene]]
         cells += ["yes" if r.get("pareto") else "", "**yes**" if r.get("chosen") else ""]
         lines.append("| " + " | ".join(cells) + " |")
