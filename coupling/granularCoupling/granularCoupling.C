@@ -1,4 +1,6 @@
 #include "granularCoupling.H"
+#include "IFstream.H"
+#include "OFstream.H"
 #include <ctime>
 #include "demEngine.h"
 #include "uniformDimensionedFields.H"
@@ -109,7 +111,13 @@ Foam::granular::granularCoupling::granularCoupling
     courantSeen_(0),
     timers_(NSTAGE, Zero),
     cpuTimers_(NSTAGE, Zero),
-    cpuTick_(0)
+    cpuTick_(0),
+    wallBefore_(0),
+    cpuBefore_(0),
+    nCouplingBefore_(0),
+    segments_(1),
+    timersBefore_(NSTAGE, Zero),
+    cpuTimersBefore_(NSTAGE, Zero)
 {
     wallStart_ = std::chrono::steady_clock::now();
 
@@ -218,6 +226,10 @@ Foam::granular::granularCoupling::granularCoupling
             << nl << "    Restart from a time that has one (written at "
             << "every fluid write), or start from 0."
             << exit(FatalError);
+    }
+    if (restarting)
+    {
+        readTiming(restartDir/("couplingTiming." + mesh.time().timeName()));
     }
     args.push_back("-var"); args.push_back("restart");
     args.push_back(restarting ? "1" : "0");
@@ -863,31 +875,93 @@ void Foam::granular::granularCoupling::evolve
 void Foam::granular::granularCoupling::write() const
 {
     if (Pstream::master()) mkDir("DEM/restart");
-    const fileName f =
-        fileName("DEM/restart")/("liggghts.restart." + mesh_.time().timeName());
-    dem_->command("write_restart " + f);
+    const fileName dir("DEM/restart");
+    const word tn(mesh_.time().timeName());
+    dem_->command("write_restart " + dir/("liggghts.restart." + tn));
+
+    scalar wall, cpu;
+    scalarList t, c;
+    totals(wall, cpu, t, c);
+    if (Pstream::master())
+    {
+        dictionary d;
+        d.add("wall", wall);
+        d.add("cpu", cpu);
+        d.add("nCoupling", nCouplingBefore_ + nCoupling_);
+        d.add("segments", segments_);
+        d.add("timers", t);
+        d.add("cpuTimers", c);
+        OFstream os(dir/("couplingTiming." + tn));
+        d.write(os, false);
+    }
+}
+
+
+void Foam::granular::granularCoupling::readTiming(const fileName& file)
+{
+    // Runs written before the timing file existed restart without it
+    if (!isFile(file)) return;
+    IFstream is(file);
+    const dictionary d(is);
+    wallBefore_ = d.get<scalar>("wall");
+    cpuBefore_ = d.get<scalar>("cpu");
+    nCouplingBefore_ = d.get<label>("nCoupling");
+    segments_ = d.get<label>("segments") + 1;
+    timersBefore_ = d.get<scalarList>("timers");
+    cpuTimersBefore_ = d.get<scalarList>("cpuTimers");
+    if (timersBefore_.size() != NSTAGE || cpuTimersBefore_.size() != NSTAGE)
+    {
+        FatalIOErrorInFunction(d)
+            << "timers and cpuTimers need " << label(NSTAGE) << " entries"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::granular::granularCoupling::totals
+(
+    scalar& wall,
+    scalar& cpu,
+    scalarList& t,
+    scalarList& c
+) const
+{
+    wall = wallBefore_ + std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - wallStart_
+    ).count();
+    // CPU time too: it measures the cost when other runs share the cores
+    // (the trade-study tool reads it)
+    cpu = mesh_.time().elapsedCpuTime();
+    reduce(cpu, sumOp<scalar>());
+    cpu += cpuBefore_;
+    t = timers_;
+    c = cpuTimers_;
+    forAll(t, s)
+    {
+        reduce(t[s], maxOp<scalar>());
+        reduce(c[s], maxOp<scalar>());
+        t[s] += timersBefore_[s];
+        c[s] += cpuTimersBefore_[s];
+    }
 }
 
 
 void Foam::granular::granularCoupling::report() const
 {
-    const scalar wall = std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - wallStart_
-    ).count();
-    scalarList t(timers_);
-    forAll(t, s) reduce(t[s], maxOp<scalar>());
-    // CPU time too: it measures the cost when other runs share the cores
-    // (the trade-study tool reads it)
-    scalar cpu = mesh_.time().elapsedCpuTime();
-    reduce(cpu, sumOp<scalar>());
-    Info<< nl << "Coupling timing (max over ranks) after " << nCoupling_
+    scalar wall, cpu;
+    scalarList t, c;
+    totals(wall, cpu, t, c);
+    Info<< nl << "Coupling timing (max over ranks";
+    if (segments_ > 1)
+    {
+        Info<< "; run total over " << segments_ << " segments";
+    }
+    Info<< ") after " << nCouplingBefore_ + nCoupling_
         << " coupling steps, wall " << wall << " s, cpu (all ranks) " << cpu
         << " s:" << nl;
     scalar total = 0;
     forAll(t, s) total += t[s];
-    scalarList c(cpuTimers_);
-    forAll(c, s) reduce(c[s], maxOp<scalar>());
     forAll(t, s)
     {
         Info<< "    " << stageNames[s] << ": " << t[s] << " s ("

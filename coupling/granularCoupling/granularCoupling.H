@@ -118,6 +118,20 @@ private:
     double cpuTick_;
     std::chrono::steady_clock::time_point tick_;
     std::chrono::steady_clock::time_point wallStart_;
+    // Totals of the earlier segments of a restarted run, from the timing
+    // file written next to each DEM restart: the report then covers the
+    // whole run, so a run killed and resumed (the end of a session) still
+    // reports its cost (the trade study reads it)
+    scalar wallBefore_;
+    scalar cpuBefore_;
+    label nCouplingBefore_;
+    label segments_;
+    scalarList timersBefore_;
+    scalarList cpuTimersBefore_;
+    void readTiming(const fileName& file);
+    //- This segment's figures plus the earlier ones': wall, cpu (all ranks),
+    //  per-stage wall and cpu (max over ranks)
+    void totals(scalar& wall, scalar& cpu, scalarList& t, scalarList& c) const;
     // Refuses an explicit coupling step beyond its stable limit
     void checkExplicitStep() const;
     void startTimer();

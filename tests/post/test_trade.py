@@ -139,6 +139,17 @@ class CostTest(_util.TmpDirCase):
         self.assertEqual(n, 1)
         self.assertEqual(T.solver_cost(self.tmp), (cpu, wall))
 
+    def test_run_total_report_stands_alone(self):
+        # the coupling carried the first segment's totals over the restart
+        self.log("log.voidFractionPimpleFoam.1", 0.0, 3.05)
+        self.log("log.voidFractionPimpleFoam", 3.0, 5.0, report=(400, 300))
+        with open(os.path.join(self.tmp, "log.voidFractionPimpleFoam")) as fh:
+            txt = fh.read().replace("(max over ranks)",
+                                    "(max over ranks; run total over 2 segments)")
+        with open(os.path.join(self.tmp, "log.voidFractionPimpleFoam"), "w") as fh:
+            fh.write(txt)
+        self.assertEqual(T.solver_cost(self.tmp, detail=True), (300.0, 400.0, 0))
+
     def test_no_report_at_all_is_no_cost(self):
         self.log("log.voidFractionPimpleFoam", 0.0, 3.05)
         self.assertIsNone(T.solver_cost(self.tmp))

@@ -197,22 +197,10 @@ def _progress_span(log):
     return None if first is None or last is None else (first, last, wall)
 
 
-def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
-    """(cpu_s, wall_s) of the coupled loop from the coupling's timing report,
-    summed over the log segments (a restarted run keeps the earlier ones as
-    log.<solver>.<k>) and over the runs of a multi-run case (run-*/); cpu is
-    None when a log predates the cpu figure; None when no log reports.
-
-    A segment killed before its report (the end of a machine's session)
-    is costed at the CPU per simulated second of the case's reported
-    segments over the simulated time its progress lines cover, its wall
-    from its last progress line; detail=True adds the number of segments
-    so estimated."""
+def _segment_cost(logs):
+    """(cpu, wall, n_estimated) of one run's log segments, or None."""
     cpu = wall = 0.0
     found, have_cpu = False, True
-    logs = (glob.glob(os.path.join(case, "log." + solver)) +
-            glob.glob(os.path.join(case, "log." + solver + ".[0-9]*")) +
-            glob.glob(os.path.join(case, "run-*", "log." + solver)))
     unreported, rep_span = [], 0.0
     for log in logs:
         # the report closes the log, which runs to many MB over a 10 s case
@@ -222,6 +210,11 @@ def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
         last = None
         for m in _TIMING.finditer(tail):
             last = m
+        if last and "run total over" in last.group(0):
+            # the coupling carried the earlier segments' totals over the
+            # restart: this report is the whole run's
+            c = None if last.group(2) is None else float(last.group(2))
+            return c, float(last.group(1)), 0
         span = _progress_span(log)
         if last:
             found = True
@@ -243,6 +236,38 @@ def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
             cpu += rate * (lastt - first)
             wall += w or 0.0
             n_est += 1
+    return (cpu if have_cpu else None), wall, n_est
+
+
+def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
+    """(cpu_s, wall_s) of the coupled loop from the coupling's timing report,
+    summed over the log segments (a restarted run keeps the earlier ones as
+    log.<solver>.<k>) and over the runs of a multi-run case (run-*/); cpu is
+    None when a log predates the cpu figure; None when no log reports.
+
+    A report marked "run total over K segments" already holds the earlier
+    segments (the coupling reads them back at a restart). Without it (runs
+    older than that), a segment killed before its report is costed at the
+    CPU per simulated second of the run's reported segments over the
+    simulated time its progress lines cover, its wall from its last progress
+    line; detail=True adds the number of segments so estimated."""
+    runs = [[os.path.join(case, "log." + solver)] +
+            sorted(glob.glob(os.path.join(case, "log." + solver + ".[0-9]*")))]
+    runs += [[log] for log in sorted(glob.glob(os.path.join(case, "run-*", "log." + solver)))]
+    cpu, wall, n_est, found, have_cpu = 0.0, 0.0, 0, False, True
+    for logs in runs:
+        r = _segment_cost([log for log in logs if os.path.isfile(log)])
+        if r is None:
+            continue
+        found = True
+        if r[0] is None:
+            have_cpu = False
+        else:
+            cpu += r[0]
+        wall += r[1]
+        n_est += r[2]
+    if not found:
+        return None
     out = ((cpu if have_cpu else None), wall)
     return out + (n_est,) if detail else out
 
