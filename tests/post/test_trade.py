@@ -155,6 +155,31 @@ class CostTest(_util.TmpDirCase):
         self.assertIsNone(T.solver_cost(self.tmp))
 
 
+class FailedCheckTest(_util.TmpDirCase):
+    def test_validation_miss_still_counts(self):
+        # a validation case exits 1 when its own target misses: its figures
+        # are still the study's; a run with no figures stays failed
+        import json
+        rd = self.tmp
+        with open(os.path.join(rd, "sweep_status.csv"), "w") as fh:
+            fh.write("case,demPerFluid,status\ndemPerFluid5,5,done\n"
+                     "demPerFluid20,20,failed\ndemPerFluid40,40,failed\n")
+        for name, eps in (("demPerFluid5", 0.62), ("demPerFluid20", 0.6138)):
+            d = os.path.join(rd, name, "run-A", "results")
+            os.makedirs(d)
+            with open(os.path.join(d, "metrics.json"), "w") as fh:
+                json.dump({"porosity": eps}, fh)
+        os.makedirs(os.path.join(rd, "demPerFluid40"))
+        edits = {v: {"note": "n %s" % v} for v in ("5", "20", "40")}
+        rows = T.collect(rd, "fluidizedBed", "demPerFluid", ["5", "20", "40"], "5", edits,
+                         {"porosityError": 0.02})
+        by = {r["value"]: r for r in rows}
+        self.assertEqual(by["20"]["status"], "done")
+        self.assertIn("check: FAIL", by["20"]["note"])
+        self.assertAlmostEqual(by["20"]["porosityError"], (0.62 - 0.6138) / 0.62, places=9)
+        self.assertEqual(by["40"]["status"], "failed")
+
+
 class CommandTest(_util.TmpDirCase):
     def fake_template(self):
         """A case template whose Allrun is FAKE_ALLRUN."""

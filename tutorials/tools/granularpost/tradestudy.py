@@ -431,6 +431,15 @@ def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
         if row["cpu"] is None and row["wall"] is not None:
             row["cpu_is_wall"] = True
             row["cpu"] = row["wall"]
+        if row["status"] == "failed" and os.path.isdir(case):
+            # a validation case exits non-zero when its own target misses
+            # (the point the study is about): its figures still count
+            try:
+                SCENES[scene](case)
+                row["status"] = "done"
+                row["note"] += " (the case's own check: FAIL)"
+            except (OSError, ValueError, KeyError):
+                pass
         if row["status"] == "done":
             try:
                 metrics[v] = SCENES[scene](case)
