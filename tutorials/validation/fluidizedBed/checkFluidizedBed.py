@@ -59,9 +59,18 @@ def solid_volume_error(run, p):
     return worst
 
 
+def point_of(run):
+    """Replicates run-<point>-s<k> belong to run-<point>."""
+    return re.sub(r"-s\d+$", "", os.path.basename(os.path.normpath(run)))
+
+
 def main(runs):
     ok = True
+    groups = {}
     for run in runs:
+        groups.setdefault(point_of(run), []).append(run)
+    for point, members in groups.items():
+        run = members[0]
         p = foamio.read_params(os.path.join(run, "caseParameters"))
         cp = open(os.path.join(run, "constant", "couplingProperties")).read()
         model = re.search(r"modelType\s+(\w+);", cp).group(1)
@@ -69,11 +78,22 @@ def main(runs):
         d, rp, rho = p["d"], p["rhoP"], p["rhoF"]
         mu = rho * p["nuF"]
         us = p["Us"]
-        eps, sd, n = bed_porosity(run, p)
-        # for the trade-study tool (tutorials/tools/trade_study.py)
-        os.makedirs(os.path.join(run, "results"), exist_ok=True)
-        with open(os.path.join(run, "results", "metrics.json"), "w") as fh:
-            json.dump({"porosity": eps, "porositySD": sd, "nDumps": n}, fh)
+        means, sds, ndumps, cons = [], [], 0, 0.0
+        for r in members:
+            pr = foamio.read_params(os.path.join(r, "caseParameters"))
+            m, sd, n = bed_porosity(r, pr)
+            # for the trade-study tool (tutorials/tools/trade_study.py)
+            os.makedirs(os.path.join(r, "results"), exist_ok=True)
+            with open(os.path.join(r, "results", "metrics.json"), "w") as fh:
+                json.dump({"porosity": m, "porositySD": sd, "nDumps": n}, fh)
+            means.append(m)
+            sds.append(sd)
+            ndumps += n
+            cons = max(cons, solid_volume_error(r, pr))
+            if len(members) > 1:
+                print(f"{r}: eps = {m:.4f} +- {sd:.4f} ({n} dumps)")
+        eps = sum(means) / len(means)
+        sd = max(sds)
         e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu)
         # the target: Richardson and Zaki's own n(Re_t); Rowe's later fit
         # is printed for the spread of the reference (3 % in eps at 0.01 m/s)
@@ -106,10 +126,17 @@ def main(runs):
         else:
             good = err_bal > 0.10
             target = "inconsistent pairing: must miss the balance by > 10 %"
-        cons = solid_volume_error(run, p)
         good_cons = cons < 1e-6
         ok = ok and good and good_cons
-        print(f"{run}: eps = {eps:.4f} +- {sd:.4f} ({n} dumps); balance "
+        if len(members) > 1:
+            k = len(means)
+            se = math.sqrt(sum((m - eps) ** 2 for m in means) / (k - 1) / k)
+            head = (f"{os.path.join(os.path.dirname(run), point)}: eps = {eps:.4f} "
+                    f"(mean of {k} replicates, SE {se:.4f} from their spread; "
+                    f"{ndumps} dumps)")
+        else:
+            head = f"{run}: eps = {eps:.4f} +- {sd:.4f} ({ndumps} dumps)"
+        print(f"{head}; balance "
               f"{e_bal:.4f} ({100 * err_bal:.2f} %), Richardson-Zaki {e_rz:.4f} "
               f"(RZ 1954 n = {nrz:.3f}, {100 * err_rz:.2f} %; Rowe n = {nrowe:.3f}: "
               f"{e_rowe:.4f}, {100 * abs(eps - e_rowe) / e_rowe:.2f} %), drag-only balance "
