@@ -61,7 +61,12 @@ for s in $stages; do
         trade $V $B --run-dir "$gfRuns/voidFraction" --setting voidFraction \
             --values centre,neighbourhood,divided ;;
     coupling) trade $V $B $NB --run-dir "$gfRuns/coupling" --setting coupling --values implicit,explicit ;;
-    cellSize) trade $V $B $NB --run-dir "$gfRuns/cellSize" --setting cellSize --values 2,4,8 ;;
+    cellSize)
+        # 2 mm cells (0.7 d) are refused by the run-time Courant guard 1.5 ms
+        # into the gas flow (Co 5.3; at 5e-5 s the gas still jets at 80-90
+        # m/s between cells of porosity 0.3 and 0.54): the reference is 4 mm
+        trade $V $B $NB --run-dir "$gfRuns/cellSize" --setting cellSize --values 2,4,8 \
+            --reference 4 ;;
     settling)
         trade --template "$GF_ROOT/tutorials/validation/settlingSphere" --scene settling \
             --params-file caseParameters.air --command "./Allrun air" \
@@ -78,12 +83,13 @@ for s in $stages; do
             --setting demPerFluid --values 5,10,20,40 ;;
     defaults)
         # the settings chosen by the stages above, together: the divided
-        # void fraction (the only model within the limits of itself) at the
-        # cheapest coupling step within the limits (5e-5 s, 10 DEM steps of
-        # 5e-6 s), against the finest coupling step (1e-5 s) with the same
-        # model; the DEM step, stiffness and cells stay the case's
+        # void fraction (the reference of the void-fraction stage) at the
+        # coupling steps that were within the limits with the neighbourhood
+        # model (2.5e-5 and 5e-5 s, 5 and 10 DEM steps of 5e-6 s), against
+        # the finest coupling step (1e-5 s) with the same model; the DEM
+        # step, stiffness and cells stay the case's
         trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
-            --run-dir "$gfRuns/defaults" --setting demPerFluid --values 2,10 ;;
+            --run-dir "$gfRuns/defaults" --setting demPerFluid --values 2,5,10 ;;
     post)
         mkdir -p results
         for f in "$gfRuns"/*/trade_*.{csv,md,png}; do
