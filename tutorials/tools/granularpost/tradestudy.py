@@ -431,22 +431,20 @@ def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
         if row["cpu"] is None and row["wall"] is not None:
             row["cpu_is_wall"] = True
             row["cpu"] = row["wall"]
-        if row["status"] == "failed" and os.path.isdir(case):
-            # a validation case exits non-zero when its own target misses
-            # (the point the study is about): its figures still count
-            try:
-                SCENES[scene](case)
-                row["status"] = "done"
-                row["note"] += " (the case's own check: FAIL)"
-            except (OSError, ValueError, KeyError):
-                pass
-        if row["status"] == "done":
+        # a validation case exits non-zero when its own target misses (the
+        # point the study is about): its figures still count
+        failed = row["status"] == "failed" and os.path.isdir(case)
+        if row["status"] == "done" or failed:
             try:
                 metrics[v] = SCENES[scene](case)
+                if failed:
+                    row["status"] = "done"
+                    row["note"] += " (the case's own check: FAIL)"
                 if archive:
                     archive_run(archive, name, row, metrics[v])
             except (OSError, ValueError, KeyError) as e:
-                row["status"] = "no results (%s)" % e
+                if not failed:
+                    row["status"] = "no results (%s)" % e
         kept = archived(archive, name) if row["status"] != "done" else None
         if kept:
             row.update(status="done", cpu=kept.get("cpu"), wall=kept.get("wall"),
