@@ -54,3 +54,9 @@ add_test(NAME validation_periodicNeighbourhood
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/periodicNeighbourhood.sh ${GF_WORK}/validation_periodicNeighbourhood)
 set_tests_properties(validation_periodicNeighbourhood PROPERTIES LABELS validation TIMEOUT 600
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the exact divided void fraction's geometry (header-only, no OpenFOAM)
+add_executable(sphereBoxTests test_sphere_box.cpp)
+target_include_directories(sphereBoxTests PRIVATE
+  ${GF_ROOT}/coupling/voidFractionModels/divided)
+target_link_libraries(sphereBoxTests PRIVATE GTest::gtest_main)
+gtest_discover_tests(sphereBoxTests PROPERTIES LABELS unit)

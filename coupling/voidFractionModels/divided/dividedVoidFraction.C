@@ -3,6 +3,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 #include "HashSet.H"
+#include "sphereBoxOverlap.H"
 
 namespace Foam
 {
@@ -26,8 +27,23 @@ Foam::granular::voidFractionModels::divided::divided
     localBb_(mesh.points(), false),
     cellBb_(mesh.nCells()),
     boxCell_(mesh.nCells(), false),
-    pointNbrs_(mesh.nCells())
+    pointNbrs_(mesh.nCells()),
+    exact_(false),
+    nExact_(0),
+    nSampled_(0),
+    reported_(false),
+    meshBb_(mesh.bounds())
 {
+    const word shares(coeffs.lookupOrDefault<word>("shares", "sampled"));
+    exact_ = shares == "exact";
+    if (!exact_ && shares != "sampled")
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Unknown shares " << shares << " in dividedCoeffs" << nl << nl
+            << "Valid shares entries are :" << nl << "2(exact sampled)"
+            << exit(FatalIOError);
+    }
+
     forAll(cellBb_, celli)
     {
         labelHashSet nbrs;
@@ -77,6 +93,14 @@ void Foam::granular::voidFractionModels::divided::addShares
     const scalar share = 1.0/offsets_.size();
     const scalar r = parcels.r[k];
     const label home = parcels.cell[k];
+    if (!reported_ && k + 1 == parcels.x.size())
+    {
+        // counted before this last particle's own shares: one short at most
+        reported_ = true;
+        Info<< "divided void fraction: " << nExact_ << " particles across "
+            << "cell faces with exact shares, " << nSampled_
+            << " sampled (first update, master rank)" << endl;
+    }
     if
     (
         home >= 0 && boxCell_[home]
@@ -86,6 +110,15 @@ void Foam::granular::voidFractionModels::divided::addShares
     {
         // the whole sphere in its own box cell: every sample is there
         addShare(k, home, 1.0);
+        return;
+    }
+    const bool exact = exact_ && exactShares(parcels, exchange, k);
+    if (!reported_)
+    {
+        ++(exact ? nExact_ : nSampled_);
+    }
+    if (exact)
+    {
         return;
     }
     label hint = home;
@@ -144,6 +177,96 @@ void Foam::granular::voidFractionModels::divided::addShares
         }
         addShare(k, c, share);
     }
+}
+
+
+bool Foam::granular::voidFractionModels::divided::exactShares
+(
+    const granularParcels& parcels,
+    const particleExchange&,
+    const label k
+) const
+{
+    const point& x = parcels.x[k];
+    const scalar r = parcels.r[k];
+    const boundBox sb(x - vector::uniform(r), x + vector::uniform(r));
+    label seed = parcels.cell[k];
+    if (seed < 0)
+    {
+        if (parcels.owned[k]) return false;
+        // a halo copy: the local cell nearest its centre
+        const vector tol(1e-9*localBb_.span());
+        point p = x;
+        for (direction d = 0; d < 3; ++d)
+        {
+            p[d] = min
+            (
+                max(p[d], localBb_.min()[d] + tol[d]),
+                localBb_.max()[d] - tol[d]
+            );
+        }
+        seed = mesh_.findCell(p);
+        if (seed < 0) return false;
+    }
+    if (!boxCell_[seed]) return false;
+
+    // at most 3 cells per axis when no cell is smaller than the sphere
+    FixedList<label, 27> cells;
+    FixedList<scalar, 27> vols;
+    label n = 0;
+    scalar inCells = 0;
+    double lo[3], hi[3];
+    const auto overlap = [&](const boundBox& bb)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            lo[d] = bb.min()[d] - x[d];
+            hi[d] = bb.max()[d] - x[d];
+        }
+        return sphereBox::boxVolume(lo, hi, r);
+    };
+    const auto visit = [&](const label c)
+    {
+        if (!cellBb_[c].overlaps(sb)) return true;
+        if (!boxCell_[c] || n == cells.size()) return false;
+        const scalar v = overlap(cellBb_[c]);
+        if (v > 0)
+        {
+            cells[n] = c;
+            vols[n] = v;
+            ++n;
+            inCells += v;
+        }
+        return true;
+    };
+    if (!visit(seed)) return false;
+    for (const label c : pointNbrs_[seed])
+    {
+        if (!visit(c)) return false;
+    }
+
+    // The rest of the sphere lies outside the mesh (a wall overlap, a
+    // periodic side: the owner gives it to the centre's cell), in another
+    // rank's cells (their halo copies deposit it), or in cells past the
+    // point neighbours (cells smaller than the sphere: sampled instead)
+    const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
+    const scalar outside = max(Vp - overlap(meshBb_), scalar(0));
+    const scalar missing = Vp - inCells - outside;
+    if (missing > 1e-9*Vp)
+    {
+        const bool local =
+            localBb_.contains(sb.min()) && localBb_.contains(sb.max());
+        if (!Pstream::parRun() || local) return false;
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        addShare(k, cells[i], vols[i]/Vp);
+    }
+    if (parcels.owned[k] && outside > 1e-12*Vp)
+    {
+        addShare(k, parcels.cell[k], outside/Vp);
+    }
+    return true;
 }
 
 

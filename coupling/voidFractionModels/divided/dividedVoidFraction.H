@@ -13,7 +13,16 @@ Description
     -eps grad p exactly; a share in another rank's cells reads the
     particle's own cell there.
 
-    Coeffs: nPerAxis 4 (32 points; 6 gives 136, 8 gives 280)
+    On box cells (axis-aligned hexes) the shares are by default the exact
+    volumes of the sphere inside each cell (sphereBoxOverlap.H): they move
+    continuously with the particle, where the sampled shares jump by 1/32
+    whenever a point crosses a face (each jump a pressure spike through
+    d(eps)/dt, SPEC eq. 3). The sampled points remain for other cells (a
+    round pipe's O-grid), for cells smaller than the particle, and for
+    particles whose neighbourhood has such cells.
+
+    Coeffs: shares exact | sampled (default exact); nPerAxis 4 (32
+    points; 6 gives 136, 8 gives 280)
 \*---------------------------------------------------------------------------*/
 
 #ifndef granularDividedVoidFraction_H
@@ -51,6 +60,31 @@ class divided : public voidFractionModel
     //  or a corner of the hint cell is in none of its face neighbours, and
     //  the octree search for it (findTet) was 14 % of a liquid bed's run
     labelListList pointNbrs_;
+
+    //- Exact volumes on box cells (shares exact), else sampled points
+    bool exact_;
+
+    //- First update's count of face-crossing particles given exact and
+    //  sampled shares (reported once: the fallback's reach)
+    mutable label nExact_, nSampled_;
+    mutable bool reported_;
+
+    //- The mesh's global bounding box: a sphere's part outside it is a
+    //  wall overlap or a periodic side (given to the centre's cell, as
+    //  the sampled points past the mesh are)
+    boundBox meshBb_;
+
+    //- The exact shares of particle k when its cells allow them (box
+    //  cells no smaller than the sphere, reached from its cell's point
+    //  neighbours); false leaves the particle to the sampled points. A
+    //  halo copy (centre in another rank's cells) starts from the local
+    //  cell nearest its centre and deposits only its local cells' shares.
+    bool exactShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        const label k
+    ) const;
 
     bool inCell(const point& p, const label celli) const
     {
