@@ -13,15 +13,15 @@ Description
     -eps grad p exactly; a share in another rank's cells reads the
     particle's own cell there.
 
-    On box cells (axis-aligned hexes) the shares are by default the exact
+    On box cells (axis-aligned hexes) the shares can be the exact
     volumes of the sphere inside each cell (sphereBoxOverlap.H): they move
     continuously with the particle, where the sampled shares jump by 1/32
-    whenever a point crosses a face (each jump a pressure spike through
-    d(eps)/dt, SPEC eq. 3). The sampled points remain for other cells (a
+    whenever a point crosses a face, and cost a fifth of the 32 samples'
+    search. The sampled points remain for other cells (a
     round pipe's O-grid), for cells smaller than the particle, and for
     particles whose neighbourhood has such cells.
 
-    Coeffs: shares exact | sampled (default exact); nPerAxis 4 (32
+    Coeffs: shares exact | sampled (default sampled); nPerAxis 4 (32
     points; 6 gives 136, 8 gives 280)
 \*---------------------------------------------------------------------------*/
 

@@ -2,11 +2,12 @@
     Volume of a sphere inside an axis-aligned box (plain C++, no OpenFOAM),
     for the divided void fraction (SPEC section 4, third method) on box
     cells. The volume is a continuous function of the sphere's position, so
-    the porosity of a moving particle changes smoothly: a porosity made of
-    sample points jumps by one point's share whenever a point crosses a
-    face, and eq. (3)'s d(eps)/dt turns each jump into a pressure spike of
-    order jump/dt^2 (the sampled vertical pipe's inlet pressure fluctuated
-    by 0.1 MPa at dt 5e-5 s and 0.66 MPa at 1e-5 s about a 1.3 kPa drop).
+    the porosity of a moving particle changes smoothly, where a porosity
+    made of sample points jumps by one point's share whenever a point
+    crosses a face (into eq. 3's d(eps)/dt). Measured on the vertical pipe:
+    the jumps are not what makes its pressure fluctuate (inlet rms 0.29 MPa
+    at dt 1e-5 s and 28-30 kPa at 5e-5 s over the first 0.1 s of gas, the
+    same with either shares), but the exact shares cost a fifth.
 
     octant(a, b, c, R): volume of {x < a, y < b, z < c} inside the sphere of
     radius R centred at the origin, by Gauss-Legendre quadrature along x of
