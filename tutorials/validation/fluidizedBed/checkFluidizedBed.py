@@ -59,6 +59,37 @@ def solid_volume_error(run, p):
     return worst
 
 
+def weight_share(run, p):
+    """Mean share of the particles' weight carried by the fluid after
+    averageFrom: the z fluid force on all particles from the coupling's
+    per-step totals (postProcessing/coupling/momentum_<t>.dat, one file per
+    run segment; a segment's rows after the next one's start were redone
+    by it) over N m g. None when the run wrote no totals."""
+    segs = []
+    for f in glob.glob(os.path.join(run, "postProcessing", "coupling", "momentum_*.dat")):
+        rows = []
+        with open(f) as fh:
+            for line in fh:
+                c = line.split()
+                if len(c) >= 14 and not line.startswith("#"):
+                    rows.append((float(c[0]), float(c[6]), float(c[13])))
+        if rows:
+            segs.append(rows)
+    if not segs:
+        return None
+    segs.sort(key=lambda r: r[0][0])
+    kept = []
+    for k, rows in enumerate(segs):
+        end = segs[k + 1][0][0] if k + 1 < len(segs) else math.inf
+        kept += [r for r in rows if r[0] < end]
+    kept = [r for r in kept if r[0] >= p["averageFrom"]]
+    if not kept:
+        return None
+    g = 9.81  # DEM/in.liggghts: fix gravity 9.81
+    mg = p["rhoP"] * math.pi * p["d"] ** 3 / 6 * g
+    return sum(fz / (n * mg) for _, fz, n in kept) / len(kept)
+
+
 def point_of(run):
     """Replicates run-<point>-s<k> belong to run-<point>."""
     return re.sub(r"-s\d+$", "", os.path.basename(os.path.normpath(run)))
@@ -78,10 +109,11 @@ def main(runs):
         d, rp, rho = p["d"], p["rhoP"], p["rhoF"]
         mu = rho * p["nuF"]
         us = p["Us"]
-        means, sds, ndumps, cons = [], [], 0, 0.0
+        means, sds, shares, ndumps, cons = [], [], [], 0, 0.0
         for r in members:
             pr = foamio.read_params(os.path.join(r, "caseParameters"))
             m, sd, n = bed_porosity(r, pr)
+            shares.append(weight_share(r, pr))
             # for the trade-study tool (tutorials/tools/trade_study.py)
             os.makedirs(os.path.join(r, "results"), exist_ok=True)
             with open(os.path.join(r, "results", "metrics.json"), "w") as fh:
@@ -103,11 +135,18 @@ def main(runs):
         err_bal = abs(eps - e_bal) / e_bal
         err_rz = abs(eps - e_rz) / e_rz
         consistent = model == "B" or (model == "A" and gradp in ("yes", "on", "true"))
+        # The share of the weight the fluid carries is printed, not used:
+        # the floor carries 1-3 % of a fluidized bed's weight (its bottom
+        # layer; 97.0-99.1 % carried at 0.02-0.05 m/s), and the looser-than-
+        # balance beds at 0.01 m/s and a 1e-4 s coupling step 93.4 % (A) and
+        # 97.2 % (B): no threshold tells the two apart.
+        share = None if None in shares else sum(shares) / len(shares)
+        carried = "" if share is None else f"the fluid carries {100 * share:.1f} % of its weight; "
+        # A static bed looser than the balance porosity cannot expand to
+        # it: Us lies below minimum fluidization of this packing, where
+        # the expansion targets do not apply (reported, not counted).
         fixed = consistent and sd < 1e-3 and eps > e_bal
         if fixed:
-            # A static bed looser than the balance porosity cannot expand to
-            # it: Us lies below minimum fluidization of this packing, where
-            # the expansion targets do not apply (reported, not counted).
             lo, hi = us, 1.0
             for _ in range(60):
                 mid = 0.5 * (lo + hi)
@@ -140,7 +179,7 @@ def main(runs):
               f"{e_bal:.4f} ({100 * err_bal:.2f} %), Richardson-Zaki {e_rz:.4f} "
               f"(RZ 1954 n = {nrz:.3f}, {100 * err_rz:.2f} %; Rowe n = {nrowe:.3f}: "
               f"{e_rowe:.4f}, {100 * abs(eps - e_rowe) / e_rowe:.2f} %), drag-only balance "
-              f"{e_wrong:.4f}; target: {target} -> {'n/a' if fixed else ('ok' if good else 'MISS')}; "
+              f"{e_wrong:.4f}; {carried}target: {target} -> {'n/a' if fixed else ('ok' if good else 'MISS')}; "
               f"solid volume seen by the fluid vs particles {cons:.1e} (target 1e-6) -> "
               f"{'ok' if good_cons else 'MISS'}")
     return 0 if ok else 1
