@@ -9,7 +9,8 @@
 #
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
-#           cellSize settling fluidizedBed fluidizedBedA defaults post
+#           cellSize settling fluidizedBed fluidizedBedA defaults backward
+#           exactShares post
 #           (default: all)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
@@ -21,7 +22,7 @@ export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/caseFunctions"
 gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
-all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults post"
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares post"
 stages="${gfArgs[*]:-$all}"
 # every finished run's cost and metrics are kept in results/points/<stage>/
 # (committed), so a stage interrupted by the end of a machine's session is
@@ -41,7 +42,8 @@ V="--template $GF_ROOT/tutorials/pneumaticConveying/verticalPipe --scene conveyi
 # changed them (coupling step 1e-4 s = 20 DEM steps of 5e-6 s, the
 # neighbourhood void fraction): pinned, so that every stage varies one
 # setting about the same point and the archived points stay valid
-B="--set nParticles=1000 --set Ugas=14 --set endTime=5 --set dtFluid=1e-4 --set nDem=20"
+B="--set nParticles=1000 --set Ugas=14 --set endTime=5 --set dtFluid=1e-4 --set nDem=20
+   --set constant/couplingProperties:shares=sampled --set ddtScheme=Euler"
 NB="--set constant/couplingProperties:voidFractionModel=neighbourhood"
 for s in $stages; do
     case $s in
@@ -90,6 +92,20 @@ for s in $stages; do
         # step, stiffness and cells stay the case's
         trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
             --run-dir "$gfRuns/defaults" --setting demPerFluid --values 2,5,10 ;;
+    backward)
+        # the defaults stage with the second-order backward time scheme:
+        # upwind convection with Euler time steps diffuses like a viscosity
+        # u dx/2 (1 + Co), so Euler's Q moves with the coupling step through
+        # Co; backward drops the Co part to second order
+        trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
+            --set ddtScheme=backward \
+            --run-dir "$gfRuns/backward" --setting demPerFluid --values 2,5,10,20 ;;
+    exactShares)
+        # the defaults stage with exact shares (each sphere's volume inside
+        # its box cells) instead of 32 sampled points
+        trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
+            --set constant/couplingProperties:shares=exact \
+            --run-dir "$gfRuns/exactShares" --setting demPerFluid --values 2,10,20 ;;
     post)
         mkdir -p results
         for f in "$gfRuns"/*/trade_*.{csv,md,png}; do
