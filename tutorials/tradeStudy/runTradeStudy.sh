@@ -10,7 +10,7 @@
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
 #           cellSize settling fluidizedBed fluidizedBedA defaults backward
-#           exactShares post
+#           exactShares pooled post
 #           (default: all)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
@@ -22,7 +22,7 @@ export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/caseFunctions"
 gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
-all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares post"
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares pooled post"
 stages="${gfArgs[*]:-$all}"
 # every finished run's cost and metrics are kept in results/points/<stage>/
 # (committed), so a stage interrupted by the end of a machine's session is
@@ -106,6 +106,10 @@ for s in $stages; do
         trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
             --set constant/couplingProperties:shares=exact \
             --run-dir "$gfRuns/exactShares" --setting demPerFluid --values 2,10,20 ;;
+    pooled)
+        # every run at 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate
+        # seeds) on per-step means: results/coupling_step_pooled.{csv,md}
+        "$GF_PYTHON" "$here/pooledSteps.py" "$(dirname "$gfRuns")" ;;
     post)
         mkdir -p results
         for f in "$gfRuns"/*/trade_*.{csv,md,png}; do
