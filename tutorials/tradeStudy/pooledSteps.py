@@ -16,7 +16,6 @@ Writes results/coupling_step_pooled.{csv,md}.
 Usage: pooledSteps.py [RUNS]   (RUNS default: $GF_RUNS or ../../../runs)
 """
 import csv
-import json
 import math
 import os
 import sys
@@ -42,15 +41,14 @@ REF = "1e-5"
 
 
 def load(archive, rundir):
-    path = os.path.join(POINTS, archive + ".json")
+    stage, name = os.path.split(archive)
+    adir = os.path.join(POINTS, stage)
     if rundir and os.path.isdir(rundir):
-        m = T.conveying_metrics(rundir)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "w") as fh:
-            json.dump({"value": os.path.basename(archive), "status": "done",
-                       "metrics": m}, fh, indent=1)
-    with open(path) as fh:
-        return json.load(fh)["metrics"]
+        T.archive_run(adir, name, {"value": name}, T.conveying_metrics(rundir))
+    rec = T.archived(adir, name)
+    if rec is None:
+        raise SystemExit("pooledSteps.py: %s: neither archived nor in %s" % (archive, rundir))
+    return rec["metrics"]
 
 
 def main(argv):

@@ -112,7 +112,7 @@ void Foam::granular::voidFractionModels::divided::addShares
         addShare(k, home, 1.0);
         return;
     }
-    const bool exact = exact_ && exactShares(parcels, exchange, k);
+    const bool exact = exact_ && exactShares(parcels, k);
     if (!reported_)
     {
         ++(exact ? nExact_ : nSampled_);
@@ -183,7 +183,6 @@ void Foam::granular::voidFractionModels::divided::addShares
 bool Foam::granular::voidFractionModels::divided::exactShares
 (
     const granularParcels& parcels,
-    const particleExchange&,
     const label k
 ) const
 {

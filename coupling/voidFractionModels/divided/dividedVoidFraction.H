@@ -79,12 +79,7 @@ class divided : public voidFractionModel
     //  neighbours); false leaves the particle to the sampled points. A
     //  halo copy (centre in another rank's cells) starts from the local
     //  cell nearest its centre and deposits only its local cells' shares.
-    bool exactShares
-    (
-        const granularParcels& parcels,
-        const particleExchange& exchange,
-        const label k
-    ) const;
+    bool exactShares(const granularParcels& parcels, const label k) const;
 
     bool inCell(const point& p, const label celli) const
     {
