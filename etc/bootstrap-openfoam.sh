@@ -46,6 +46,8 @@ if [ ! -d "$GF_FOAM_SRC/src/OpenFOAM" ]; then
     done <"$GF_CACHE/debian-pkg/debian/patches/series")
 fi
 
+# openfoam-env.sh pointed at Debian's etc while the tree was absent
+export WM_PROJECT_DIR="$GF_FOAM_SRC"
 echo "bootstrap-openfoam: building wmake"
 (cd "$WM_DIR/src" && make -s >/dev/null)
 for l in $libs; do

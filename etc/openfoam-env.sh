@@ -9,6 +9,9 @@ export GF_CACHE GF_FOAM_SRC
 export WM_PROJECT=OpenFOAM
 export WM_PROJECT_VERSION=v1912
 export WM_PROJECT_DIR="$GF_FOAM_SRC"
+# without the source tree (another user, who runs cases but does not
+# build), OpenFOAM's etc files come from Debian's package
+[ -d "$GF_FOAM_SRC/etc" ] || export WM_PROJECT_DIR=/usr/share/openfoam
 export WM_DIR="$GF_FOAM_SRC/wmake"
 export WM_ARCH=linux64
 export WM_COMPILER=Gcc

@@ -19,6 +19,7 @@
 # Usage: tests/bench/modelCost.sh [workdir] [repeats] [coupled seconds]
 cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 1
 . etc/bashrc
+. etc/caseFunctions
 work="${1:-$GF_ROOT/build/bench/modelCost}"
 rep="${2:-3}"
 tend="${3:-0.2}"
@@ -29,8 +30,7 @@ load0=$(cut -d' ' -f1 /proc/loadavg)
 for v in $variants; do
     for r in $(seq "$rep"); do
         c="$work/$v.$r"
-        cp -r "$tpl" "$c"
-        rm -rf "$c"/results "$c"/log.* "$c"/[1-9]* "$c"/0.[0-9]*
+        gfCopyCase "$tpl" "$c" >/dev/null || exit 1
         sed -i "s/^endTime .*/endTime $tend;/; s/^settleTime .*/settleTime 0.2;/; s/^writeInterval .*/writeInterval $tend;/" "$c/caseParameters"
         roll="0"; extra=""
         case $v in

@@ -6,8 +6,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 1
 . etc/bashrc
 work="${1:-$GF_ROOT/build/bench/verticalPipe}"
 np="${2:-1}"
+. etc/caseFunctions
 rm -rf "$work"; mkdir -p "$(dirname "$work")"
-cp -r tutorials/pneumaticConveying/verticalPipe "$work"
+gfCopyCase tutorials/pneumaticConveying/verticalPipe "$work" || exit 1
 cd "$work" || exit 1
 sed -i "s/^endTime .*/endTime 1.0;/; s/^settleTime .*/settleTime 0.5;/" caseParameters
 if [ "$np" -gt 1 ]; then

@@ -60,3 +60,9 @@ target_include_directories(sphereBoxTests PRIVATE
   ${GF_ROOT}/coupling/voidFractionModels/divided)
 target_link_libraries(sphereBoxTests PRIVATE GTest::gtest_main)
 gtest_discover_tests(sphereBoxTests PROPERTIES LABELS unit)
+# what a user sees on reruns, changed parameters, bad keys, kills, a full
+# disk, a LIGGGHTS error, a second Allrun, -help, a copied-out case
+add_test(NAME tutorial_honestRuns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/honestRuns.sh ${GF_WORK}/tutorial_honestRuns)
+set_tests_properties(tutorial_honestRuns PROPERTIES LABELS tutorial TIMEOUT 900
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")

@@ -13,7 +13,8 @@ work="$1"
 src="$GF_ROOT/tutorials/pneumaticConveying/verticalPipe"
 rm -rf "$work"; mkdir -p "$work"
 c="$work/guard"
-cp -r "$src" "$c"
+. "$GF_ROOT/etc/caseFunctions"
+gfCopyCase "$src" "$c" >/dev/null || exit 1
 sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.012;/; s/^writeInterval .*/writeInterval 0.004;/" "$c/caseParameters"
 # the limit is tuned to the study's settings (coupling step 1e-4 s, the
 # neighbourhood void fraction: Courant near 0.75 at 14 m/s; the divided

@@ -11,7 +11,8 @@ work="$1"
 . "$GF_ROOT/etc/bashrc"
 rm -rf "$work"; mkdir -p "$work"
 c="$work/hysteresis"
-cp -r "$GF_ROOT/tutorials/pneumaticConveying/verticalPipe" "$c"
+. "$GF_ROOT/etc/caseFunctions"
+gfCopyCase "$GF_ROOT/tutorials/pneumaticConveying/verticalPipe" "$c" >/dev/null || exit 1
 sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.04;/; s/^writeInterval .*/writeInterval 0.01;/" "$c/caseParameters"
 printf 'rampStart 0.03;\nrampInterval 0.005;\nrampTop 15;\n' >>"$c/caseParameters"
 (cd "$c" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1)

@@ -17,9 +17,10 @@ work="$1"
 . "$GF_ROOT/etc/bashrc"
 src="$GF_ROOT/tutorials/validation"
 rm -rf "$work"; mkdir -p "$work"
-cp -r "$src/fluidizedBed" "$src/common" "$work/"
+. "$GF_ROOT/etc/caseFunctions"
+gfCopyCase "$src/fluidizedBed" "$work/fluidizedBed" >/dev/null || exit 1
+gfCopyCase "$src/common" "$work/common" >/dev/null || exit 1
 c="$work/fluidizedBed"
-rm -rf "$c"/run-*
 sed -i "s/^endTime .*/endTime 0.004;/; s/^writeInterval .*/writeInterval 0.004;/; s/^dumpInterval .*/dumpInterval 0.004;/; s/^averageFrom .*/averageFrom 0.0;/" "$c/caseParameters"
 sed -i 's/^voidFractionModel .*/voidFractionModel   neighbourhood;\nneighbourhoodCoeffs { minVoidFraction 0.2; }/' "$c/constant/couplingProperties.in"
 # the Allrun's porosity targets do not apply to 0.004 s; only its set-up and run are used

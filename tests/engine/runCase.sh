@@ -4,11 +4,15 @@
 # Passes when the case's Allrun ends with PASS.
 set -u
 case="$1"; work="$2"; shift 2
+. "$GF_ROOT/etc/bashrc"; . "$GF_ROOT/etc/caseFunctions"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"
-cp -r "$case" "$work"
+# the case's source files only, whatever earlier runs left in the tree
+gfCopyCase "$case" "$work" || exit 1
 # validation checkers import the shared references from ../common
-[ -d "$(dirname "$case")/common" ] && cp -r "$(dirname "$case")/common" "$(dirname "$work")/"
-rm -rf "$work"/run-* "$work"/run "$work"/log.*
+if [ -d "$(dirname "$case")/common" ]; then
+    rm -rf "$(dirname "$work")/common"
+    gfCopyCase "$(dirname "$case")/common" "$(dirname "$work")/common" || exit 1
+fi
 for kv in "$@"; do
     k="${kv%%=*}"; v="${kv#*=}"
     grep -q "^$k[[:space:]]" "$work/caseParameters" ||

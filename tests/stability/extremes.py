@@ -34,7 +34,7 @@ import sys
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tutorials", "tools"))
 import numpy as np  # noqa: E402
-from granularpost import caseio, tradestudy  # noqa: E402
+from granularpost import casecopy, caseio, tradestudy  # noqa: E402
 
 BOX = os.path.join(ROOT, "tutorials", "validation", "momentumBox")
 PIPE = os.path.join(ROOT, "tutorials", "pneumaticConveying", "verticalPipe")
@@ -120,9 +120,9 @@ def prepare(work, name, template, edits, opt):
     # validation checkers import the shared references from ../common
     common = os.path.join(os.path.dirname(template), "common")
     if os.path.isdir(common) and not os.path.isdir(os.path.join(work, "common")):
-        shutil.copytree(common, os.path.join(work, "common"), dirs_exist_ok=True)
-    shutil.copytree(template, case, symlinks=True,
-                    ignore=shutil.ignore_patterns("run", "run-*", "log.*", "results"))
+        casecopy.copy_case(common, os.path.join(work, "common"))
+    # the template's source files only, whatever earlier runs left there
+    casecopy.copy_case(template, case)
     caseio.set_case_parameters(os.path.join(case, "caseParameters"),
                                {k: v for k, v in edits.items()})
     if opt.get("coupling"):

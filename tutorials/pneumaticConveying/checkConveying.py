@@ -1,4 +1,6 @@
-"""Self-check of a conveying run: the last particle dump keeps every
+"""Self-check of a conveying run: the recorded solver segments computed
+every fluid step from 0 to endTime (a run that advanced zero steps, or
+fewer than asked for, cannot pass); the last particle dump keeps every
 particle, holds no NaN/Inf, and (with gas on) the solids move with the gas:
 mean axial velocity positive; and the void fraction the fluid sees holds
 the particles' volume: sum of (1 - eps) V over the cells of the latest
@@ -14,6 +16,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "common"))
 import foamio  # noqa: E402
+from granularpost import runrecord  # noqa: E402
 
 
 def last_dump(case):
@@ -48,6 +51,10 @@ def solid_volume_balance(case, par, v_particles):
 
 def main(case):
     par = foamio.read_params(os.path.join(case, "caseParameters"))
+    covered, msg = runrecord.coverage(case, par["endTime"], par["dtFluid"])
+    print("checkConveying: run record: %s" % msg)
+    if not covered:
+        return 1
     n_expect = int(par["nParticles"])
     axis = 1 if par.get("pipeAxis", "y") == "y" else 0
     f = last_dump(case)

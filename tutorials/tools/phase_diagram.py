@@ -19,11 +19,14 @@ def main(argv=None):
                     help="do not print the flow rate next to each marker")
     a = ap.parse_args(argv)
     rows = []
-    geom = caseio.Geometry(caseio.DEFAULT_PARAMETERS)
     for t in a.table:
         for r in plots.read_csv(t):
             if not isinstance(r.get("alpha"), float) and isinstance(r.get("nParticles"), float):
-                r["alpha"] = geom.alpha_of(r["nParticles"])
+                # the table's own d and pipe when it has them, else SPEC's
+                p = dict(caseio.DEFAULT_PARAMETERS, pipeAxis="y")
+                p.update({k: r[k] for k in ("d", "pipeWidth", "pipeLength")
+                          if isinstance(r.get(k), float)})
+                r["alpha"] = caseio.Geometry(p).alpha_of(r["nParticles"])
             if not isinstance(r.get("alpha"), float) or not isinstance(r.get("Ugas"), float):
                 continue
             if not r.get("regime"):

@@ -15,7 +15,8 @@ def main(argv=None):
     ap.add_argument("case", help="case directory")
     ap.add_argument("--out", default=None, help="output directory (default <case>/results)")
     ap.add_argument("--dt", type=float, default=None, help="DEM time step (default DEM/post/dt)")
-    ap.add_argument("--rho", type=float, default=1.205, help="fluid density (1.205)")
+    ap.add_argument("--rho", type=float, default=None,
+                    help="fluid density (default: the case's rhoF)")
     ap.add_argument("--pa", action="store_true", help="pressure field is in Pa already")
     ap.add_argument("--strips", type=int, default=20, help="concentration strips (20)")
     ap.add_argument("--method", choices=["mser", "band"], default="mser",

@@ -15,8 +15,8 @@ def main(argv=None):
     ap.add_argument("case", help="case directory with OpenFOAM time directories and cell "
                                  "centres C (postProcess -func writeCellCentres)")
     ap.add_argument("--field", default="p", help="pressure field name (default p)")
-    ap.add_argument("--rho", type=float, default=1.205,
-                    help="fluid density to convert kinematic pressure (default 1.205)")
+    ap.add_argument("--rho", type=float, default=None,
+                    help="fluid density to convert kinematic pressure (default: the case's rhoF)")
     ap.add_argument("--pa", action="store_true",
                     help="the field is already in Pa (do not multiply by rho)")
     ap.add_argument("--tstart", type=float, default=None,

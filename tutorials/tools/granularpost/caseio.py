@@ -26,9 +26,13 @@ DEFAULT_PARAMETERS = {
     "pipeAxis": "y",
     "pipeLength": 1.0,
     "pipeWidth": 0.04,
-    "particleDiameter": 2.8e-3,
-    "particleDensity": 1123.0,
+    "d": 2.8e-3,
+    "rhoP": 1123.0,
+    "rhoF": 1.205,
+    "nuF": 1.4938e-05,
 }
+# what post-processing needs from the case that ran, never from defaults
+PHYSICAL_KEYS = ("d", "rhoP", "rhoF", "pipeWidth", "pipeLength", "pipeAxis")
 
 
 # --------------------------------------------------------------------------
@@ -106,6 +110,24 @@ def set_case_parameters(path, updates):
     return appended
 
 
+def _need(params, key, what):
+    if key not in params:
+        raise KeyError("%s: keyword %s (%s) missing: post-processing takes it from the case "
+                       "that ran" % (params.get("_source", "caseParameters"), key, what))
+    return params[key]
+
+
+def case_parameters(case):
+    """The parameters of the case that ran, without defaults; the keys
+    post-processing needs must be there (KeyError naming the file)."""
+    path = os.path.join(case, "caseParameters") if os.path.isdir(case) else case
+    p = read_case_parameters(path, defaults=False)
+    p["_source"] = path
+    for k in PHYSICAL_KEYS:
+        _need(p, k, "needed by the post-processing")
+    return p
+
+
 class Geometry(object):
     """Pipe geometry derived from the case parameters.
 
@@ -122,10 +144,10 @@ class Geometry(object):
         self.axis_name = ax
         self.axis = 0 if ax == "x" else 1
         self.trans = 1 if ax == "x" else 0
-        self.L = float(params.get("pipeLength", 1.0))
-        self.W = float(params.get("pipeWidth", 0.04))
-        self.d = float(params.get("particleDiameter", 2.8e-3))
-        self.rho_p = float(params.get("particleDensity", 1123.0))
+        self.L = float(_need(params, "pipeLength", "pipe length"))
+        self.W = float(_need(params, "pipeWidth", "pipe width"))
+        self.d = float(_need(params, "d", "particle diameter"))
+        self.rho_p = float(_need(params, "rhoP", "particle density"))
         self.horizontal = self.axis == 0
         self.axial_lo = 0.0
         self.lo = 0.0

@@ -41,7 +41,7 @@ class Case(object):
 
     def __init__(self, path, dt=None, params_override=None, stride=1):
         self.path = os.path.abspath(path)
-        self.params = caseio.read_case_parameters(self.path)
+        self.params = caseio.case_parameters(self.path)
         if params_override:
             self.params.update(params_override)
         self.dt = caseio.read_dt(self.path, dt)
@@ -128,9 +128,13 @@ def concentration_step(case, outdir=None, t_start=None, n_strips=20, split=True)
     return prof
 
 
-def pressure_step(case, outdir=None, t_start=None, rho=1.205, kinematic=True, field="p",
+def pressure_step(case, outdir=None, t_start=None, rho=None, kinematic=True, field="p",
                   n_bins=None):
+    """rho: the fluid density that scales the kinematic pressure (default:
+    the case's rhoF)."""
     out = case.outdir(outdir)
+    if rho is None:
+        rho = float(case.params["rhoF"])
     try:
         case.frames  # sets the geometry from the dump box if there are dumps
     except FileNotFoundError:
@@ -177,7 +181,7 @@ def format_regime(res):
     return "\n".join(lines)
 
 
-def postprocess(case_path, outdir=None, dt=None, render=False, rho=1.205,
+def postprocess(case_path, outdir=None, dt=None, render=False, rho=None,
                 kinematic=True, n_strips=20, method="mser", max_frames=100, render_frames=48,
                 log=print):
     """All per-case outputs; returns the summary written to summary.json."""

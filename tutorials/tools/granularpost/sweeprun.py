@@ -36,7 +36,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from . import caseio
+from . import casecopy, caseio
 
 STATUS_FILE = "sweep_status.csv"
 SUITE_ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -75,23 +75,6 @@ def grid(sets):
     keys = [k for k, _ in sets]
     for combo in itertools.product(*[v for _, v in sets]):
         yield list(zip(keys, combo))
-
-
-def _template_ignore(src, names):
-    """Output of earlier runs in a template (tutorial) directory is not
-    copied: runs, logs, results, processor and time directories but 0."""
-    out = set()
-    for n in names:
-        if (n in ("run", "results", "postProcessing", MARKER) or n.startswith("run-")
-                or n.startswith("log.") or n.startswith("processor")):
-            out.add(n)
-        elif n != "0" and os.path.isdir(os.path.join(src, n)):
-            try:
-                float(n)
-                out.add(n)
-            except ValueError:
-                pass
-    return out
 
 
 def _now():
@@ -207,7 +190,8 @@ class Sweep(object):
                 while os.path.exists("%s.old%d" % (dst, k)):
                     k += 1
                 os.rename(dst, "%s.old%d" % (dst, k))
-        shutil.copytree(self.template, dst, symlinks=True, ignore=_template_ignore)
+        # the template's source files only (never an earlier run's outputs)
+        casecopy.copy_case(self.template, dst)
         if self.edit is not None:
             appended = self.edit(dst, point)
         else:
@@ -281,8 +265,8 @@ class Sweep(object):
         os.environ.setdefault("GF_ROOT", SUITE_ROOT)
         # validation checkers import their shared references from ../common
         common = os.path.join(os.path.dirname(self.template), "common")
-        if os.path.isdir(common):
-            shutil.copytree(common, os.path.join(self.rundir, "common"), dirs_exist_ok=True)
+        if os.path.isdir(common) and not os.path.isdir(os.path.join(self.rundir, "common")):
+            casecopy.copy_case(common, os.path.join(self.rundir, "common"))
         self.load_table()
         pts = self.points()
         self.order = [n for n, _ in pts]
@@ -376,7 +360,7 @@ def collect(rundir, out_csv=None, post=True, log=print):
         rec.update(flowRate="", flowRateSE="", flowRateStar="", flowRateStarSE="",
                    tSteady="", regime="failed" if r.get("status") == "failed" else "")
         try:
-            params = caseio.read_case_parameters(case)
+            params = caseio.case_parameters(case)
             geom = caseio.Geometry(params)
             for k in ("nParticles", "Ugas", "friction", "restitution"):
                 if k in params and k not in rec:

@@ -1,0 +1,343 @@
+"""Honest runs: the case copy carries no old outputs, caseParameters is
+validated before anything runs, the run record refuses outputs made with
+other parameters and sets half-written writes aside, a run that computed
+nothing cannot pass its coverage check, and post-processing takes the
+particle and fluid properties from the case that ran."""
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+
+from tests.post import _util
+from granularpost import caseio, casecopy, parameters, pipeline, runrecord
+from granularpost import synthetic as S
+
+SCHEMA = os.path.join(_util.ROOT, "tutorials", "pneumaticConveying", "caseParameters.schema")
+VERTICAL = os.path.join(_util.ROOT, "tutorials", "pneumaticConveying", "verticalPipe")
+TRAILER = "// " + "*" * 73 + " //\n"
+
+
+def pollute(case):
+    """What ./Allrun leaves in a case directory."""
+    for d in ("0.5", "1", "processor0/0", "postProcessing/x", "DEM/post", "DEM/restart",
+              "constant/polyMesh", "results", "runRecord", "run-air"):
+        os.makedirs(os.path.join(case, d), exist_ok=True)
+        with open(os.path.join(case, d, "f"), "w") as fh:
+            fh.write("old output\n")
+    for f in ("log.voidFractionPimpleFoam", "log.liggghts", "DEM/in.params", "0/C"):
+        with open(os.path.join(case, f), "w") as fh:
+            fh.write("old output\n")
+
+
+def tree(d):
+    return sorted(os.path.relpath(os.path.join(r, f), d) for r, _, fs in os.walk(d) for f in fs)
+
+
+class TestCaseCopy(_util.TmpDirCase):
+    def _case(self, root):
+        case = os.path.join(root, "tutorials", "pipe")
+        for rel in ("Allrun", "caseParameters", "0/U", "system/controlDict", "DEM/in.liggghts"):
+            os.makedirs(os.path.dirname(os.path.join(case, rel)), exist_ok=True)
+            with open(os.path.join(case, rel), "w") as fh:
+                fh.write("source %s\n" % rel)
+        return case
+
+    def test_git_copy_takes_tracked_files_only(self):
+        repo = os.path.join(self.tmp, "repo")
+        case = self._case(repo)
+        git = ["git", "-C", repo, "-c", "user.name=t", "-c", "user.email=t@t"]
+        subprocess.run(["git", "init", "-q", repo], check=True)
+        subprocess.run(git + ["add", "."], check=True)
+        subprocess.run(git + ["commit", "-qm", "case"], check=True)
+        src = tree(case)
+        pollute(case)
+        self.assertGreater(len(tree(case)), len(src) + 10)
+        dst = os.path.join(self.tmp, "copy")
+        self.assertEqual(casecopy.copy_case(case, dst), "git")
+        self.assertEqual(tree(dst), src)
+        with open(os.path.join(dst, "0", "U")) as fh:
+            self.assertEqual(fh.read(), "source 0/U\n")
+
+    def test_plain_copy_leaves_outputs_out(self):
+        case = self._case(os.path.join(self.tmp, "unpacked"))
+        src = tree(case)
+        pollute(case)
+        dst = os.path.join(self.tmp, "copy")
+        self.assertEqual(casecopy.copy_case(case, dst), "cleaned")
+        self.assertEqual(tree(dst), src)
+
+    def test_refuses_existing_destination(self):
+        case = self._case(self.tmp)
+        with self.assertRaises(FileExistsError):
+            casecopy.copy_case(case, case)
+
+    def test_tutorial_copy_is_a_fresh_clone(self):
+        # the suite's own tutorial, copied the way every test copies it
+        dst = os.path.join(self.tmp, "vp")
+        casecopy.copy_case(VERTICAL, dst)
+        for out in ("0.1", "1", "DEM/post", "DEM/restart", "log.voidFractionPimpleFoam",
+                    "results", "constant/polyMesh", "runRecord"):
+            self.assertFalse(os.path.exists(os.path.join(dst, out)), out)
+        self.assertTrue(os.path.isfile(os.path.join(dst, "caseParameters")))
+
+
+class TestParameters(_util.TmpDirCase):
+    def check(self, edits=(), append=""):
+        src = os.path.join(VERTICAL, "caseParameters")
+        path = os.path.join(self.tmp, "caseParameters")
+        shutil.copyfile(src, path)
+        if edits:
+            caseio.set_case_parameters(path, dict(edits))
+        if append:
+            with open(path, "a") as fh:
+                fh.write(append)
+        return parameters.validate(path, SCHEMA)
+
+    def one_error(self, *must, **kw):
+        _, err = self.check(**kw)
+        self.assertEqual(len(err), 1, err)
+        self.assertIn("caseParameters", err[0])
+        for m in must:
+            self.assertIn(m, err[0])
+        return err[0]
+
+    def test_tutorials_are_valid(self):
+        for c in ("verticalPipe", "horizontalPipe"):
+            _, err = parameters.validate(os.path.join(os.path.dirname(VERTICAL), c,
+                                                      "caseParameters"), SCHEMA)
+            self.assertEqual(err, [], c)
+
+    def test_misspelt_key_is_named_with_its_correction(self):
+        e = self.one_error("rampStrat", "did you mean rampStart", append="rampStrat 3.5;\n")
+        self.assertIn("unknown keyword", e)
+
+    def test_duplicated_key(self):
+        self.one_error("restitution", "twice", "'0.9'", "'0.3'", append="restitution 0.3;\n")
+
+    def test_non_numeric(self):
+        self.one_error("Ugas", "fast", "not a number", edits={"Ugas": "fast"})
+
+    def test_out_of_range(self):
+        for key, bad in (("d", "0"), ("rhoP", "-1"), ("rhoF", "0"), ("nuF", "0"),
+                         ("nParticles", "0"), ("nDem", "0"), ("friction", "-0.1"),
+                         ("restitution", "0"), ("restitution", "1.5"), ("kn", "0")):
+            e = self.one_error(key, bad, "out of range", edits={key: bad})
+            self.assertIn("allowed", e)
+
+    def test_integer_and_word(self):
+        self.one_error("nDem", "2.5", "not an integer", edits={"nDem": "2.5"})
+        self.one_error("pipeAxis", "z", "x, y", edits={"pipeAxis": "z"})
+
+    def test_too_many_particles(self):
+        # the insertion lattice holds 13 x 325 in the vertical pipe: 4225
+        e = self.one_error("nParticles", "5000", "at most 4225", edits={"nParticles": "5000"})
+        self.assertIn("more than fit", e)
+        _, err = self.check(edits={"nParticles": "4225"})
+        self.assertEqual(err, [])
+
+    def test_ramp_without_steps(self):
+        self.one_error("rampTop", "no step", append="rampStart 3.5;\nrampTop 14;\n")
+        self.one_error("rampStep", "without rampStart", append="rampStep 0.5;\n")
+
+    def test_pressure_average_inside_run(self):
+        self.one_error("pAverageFrom", "not inside the run", append="pAverageFrom 4;\n")
+
+    def test_missing_required(self):
+        path = os.path.join(self.tmp, "caseParameters")
+        with open(os.path.join(VERTICAL, "caseParameters")) as fh:
+            txt = "\n".join(l for l in fh.read().split("\n") if not l.startswith("Ugas"))
+        with open(path, "w") as fh:
+            fh.write(txt)
+        _, err = parameters.validate(path, SCHEMA)
+        self.assertTrue(any("Ugas missing" in e for e in err), err)
+
+    def test_command_line_exit_code(self):
+        path = os.path.join(self.tmp, "caseParameters")
+        shutil.copyfile(os.path.join(VERTICAL, "caseParameters"), path)
+        with open(path, "a") as fh:
+            fh.write("kn 1e4;\n")
+        env = dict(os.environ, PYTHONPATH=_util.TOOLS)
+        r = subprocess.run([_util.PY, "-m", "granularpost.parameters", "check", path,
+                            "--schema", SCHEMA], capture_output=True, text=True, env=env)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("keyword kn given twice", r.stderr)
+
+
+def write_time(case, name, fields=("U", "p", "voidfraction", "phi"), cut=None, restart=True):
+    d = os.path.join(case, name)
+    os.makedirs(os.path.join(d, "uniform"), exist_ok=True)
+    with open(os.path.join(d, "uniform", "time"), "w") as fh:
+        fh.write("value %s;\n" % name + TRAILER)
+    for f in fields:
+        with open(os.path.join(d, f), "w") as fh:
+            fh.write("FoamFile {}\ninternalField uniform 0;\n" + ("" if f == cut else TRAILER))
+    if restart:
+        os.makedirs(os.path.join(case, "DEM", "restart"), exist_ok=True)
+        with open(os.path.join(case, "DEM", "restart", "liggghts.restart." + name), "w") as fh:
+            fh.write("binary")
+
+
+class TestRunRecord(_util.TmpDirCase):
+    def setUp(self):
+        super().setUp()
+        self.case = os.path.join(self.tmp, "vp")
+        casecopy.copy_case(VERTICAL, self.case)
+        self.msgs = []
+
+    def prepare(self, end=1.0):
+        return runrecord.prepare(self.case, SCHEMA, end, 5e-5, log=self.msgs.append)
+
+    def segment(self, t0, t1):
+        runrecord._append_segment_line(self.case, "start %g now" % t0)
+        for k in range(1, int(round((t1 - t0) / 0.5)) + 1):
+            write_time(self.case, "%g" % (t0 + 0.5 * k))
+        return runrecord.finish(self.case, t0, 1.0, 5e-5, 0, log=self.msgs.append)
+
+    def test_fresh_resume_complete(self):
+        self.assertEqual(self.prepare(), ("fresh", 0.0))
+        self.assertEqual(self.segment(0.0, 0.5), 1)   # stopped short of endTime
+        self.assertEqual(self.prepare(), ("resume", 0.5))
+        self.assertEqual(self.segment(0.5, 1.0), 0)
+        self.assertEqual(self.prepare(), ("complete", 1.0))
+        ok, msg = runrecord.coverage(self.case, 1.0, 5e-5)
+        self.assertTrue(ok, msg)
+        self.assertIn("20000 fluid steps computed in 2 segments", msg)
+
+    def test_changed_parameter_is_refused_and_named(self):
+        self.prepare()
+        self.segment(0.0, 0.5)
+        caseio.set_case_parameters(os.path.join(self.case, "caseParameters"), {"Ugas": 19})
+        self.assertEqual(self.prepare()[0], "refuse")
+        self.assertTrue(any("Ugas 14 -> 19" in m for m in self.msgs), self.msgs)
+        self.assertTrue(any("-fresh" in m for m in self.msgs))
+        # nothing of the earlier run was touched
+        self.assertTrue(os.path.isdir(os.path.join(self.case, "0.5")))
+
+    def test_changed_dictionary_is_refused(self):
+        self.prepare()
+        self.segment(0.0, 0.5)
+        p = os.path.join(self.case, "constant", "couplingProperties")
+        with open(p) as fh:
+            txt = fh.read()
+        with open(p, "w") as fh:
+            fh.write(txt.replace("dragModel           DiFelice;", "dragModel ErgunWenYu;"))
+        self.assertEqual(self.prepare()[0], "refuse")
+        self.assertTrue(any("couplingProperties" in m for m in self.msgs))
+        self.assertTrue(any("ErgunWenYu" in m for m in self.msgs))
+
+    def test_end_time_may_change_on_resume(self):
+        self.prepare()
+        self.segment(0.0, 0.5)
+        caseio.set_case_parameters(os.path.join(self.case, "caseParameters"), {"endTime": 2})
+        self.assertEqual(self.prepare(end=2.0), ("resume", 0.5))
+
+    def test_outputs_past_end_time_are_refused(self):
+        self.prepare()
+        self.segment(0.0, 1.0)
+        self.assertEqual(self.prepare(end=0.02)[0], "refuse")
+        self.assertTrue(any("past endTime" in m for m in self.msgs))
+
+    def test_unrecorded_outputs_are_refused(self):
+        write_time(self.case, "0.5")
+        self.assertEqual(self.prepare()[0], "refuse")
+        self.assertTrue(any("not recorded" in m for m in self.msgs))
+
+    def test_half_written_time_is_set_aside(self):
+        self.prepare()
+        runrecord._append_segment_line(self.case, "start 0 now")
+        write_time(self.case, "0.5")
+        write_time(self.case, "1", cut="p")           # killed while writing p
+        self.assertEqual(self.prepare(end=2.0), ("resume", 0.5))
+        self.assertFalse(os.path.exists(os.path.join(self.case, "1")))
+        kept = os.path.join(self.case, "runRecord", "incomplete", "1", "p")
+        self.assertTrue(os.path.isfile(kept))
+        self.assertTrue(any("incomplete write (p cut short" in m for m in self.msgs), self.msgs)
+        # the killed segment is closed at the write it resumes from
+        segs = runrecord.read_segments(self.case)
+        self.assertEqual(segs[-1][:3], [0.0, 0.5, 10000])
+        self.assertEqual(segs[-1][3], "interrupted")
+
+    def test_resume_from_an_earlier_write_supersedes(self):
+        self.prepare()
+        self.segment(0.0, 1.0)
+        # the write at 1.0 set aside: resumed from 0.5 and run again
+        runrecord._append_segment_line(self.case, "start 0.5 now")
+        runrecord._append_segment_line(self.case, "end 1 10000 complete")
+        ok, msg = runrecord.coverage(self.case, 1.0, 5e-5)
+        self.assertTrue(ok, msg)
+        self.assertIn("0-0.5 s (10000 steps, resumed earlier), 0.5-1 s", msg)
+        # a failed first attempt followed by a fresh one from 0
+        runrecord._append_segment_line(self.case, "start 0 now")
+        runrecord._append_segment_line(self.case, "end 1 20000 complete")
+        ok, msg = runrecord.coverage(self.case, 1.0, 5e-5)
+        self.assertTrue(ok, msg)
+        self.assertIn("in 1 segment:", msg)
+
+    def test_zero_step_run_cannot_pass(self):
+        self.prepare()
+        runrecord._append_segment_line(self.case, "start 0 now")
+        self.assertEqual(runrecord.finish(self.case, 0.0, 1.0, 5e-5, 0, log=self.msgs.append), 1)
+        self.assertTrue(any("advanced 0 fluid steps" in m for m in self.msgs))
+        ok, msg = runrecord.coverage(self.case, 1.0, 5e-5)
+        self.assertFalse(ok)
+        ok, msg = runrecord.coverage(os.path.join(self.tmp, "nothing"), 1.0, 5e-5)
+        self.assertFalse(ok)
+        self.assertIn("nothing was computed", msg)
+
+
+class TestPostprocessReadsCase(_util.TmpDirCase):
+    """d and rhoF of the case, not SPEC's 2.8 mm and 1.205 kg/m3."""
+
+    def make(self, d, rho_f):
+        params = dict(caseio.DEFAULT_PARAMETERS, nParticles=600, Ugas=14, pipeAxis="y",
+                      pipeLength=1.0, pipeWidth=0.04, settleTime=0.0, d=d, rhoP=2000.0,
+                      rhoF=rho_f)
+        geom = caseio.Geometry(params)
+        xa, xt = S.random_uniform(600, geom, seed=3)
+        frames = []
+        for k in range(12):
+            fr = S.make_frame(geom, xa, xt, vaxial=2.0, step=100 * k)
+            frames.append(fr)
+        case = os.path.join(self.tmp, "d%g_rho%g" % (d, rho_f))
+        S.write_case(case, params, frames, dt=1e-4)
+        # a kinematic pressure p/rhoF = 10 (1 - x) m2/s2
+        S.write_fluid(case, geom, [0.001], lambda x, t: 10.0 * (1 - x) * rho_f, rho=rho_f)
+        return case, geom
+
+    def test_alpha_profile_and_pressure_follow_the_case(self):
+        out = {}
+        for d, rho_f in ((2.8e-3, 1.205), (2.0e-3, 1000.0)):
+            case, geom = self.make(d, rho_f)
+            c = pipeline.Case(case)
+            self.assertEqual(c.geom.d, d)
+            prof = pipeline.concentration_step(c, os.path.join(self.tmp, "o"), t_start=0.0)
+            pr = pipeline.pressure_step(c, os.path.join(self.tmp, "o"), t_start=0.0)
+            vp = math.pi / 6 * d ** 3
+            phi = 600 * vp / (1.0 * 0.04 * d)
+            out[d] = (float(np.mean(prof["phi"])), pr["p_mean"][0])
+            self.assertAlmostEqual(np.mean(prof["phi"]), phi, delta=1e-9 * phi + 1e-12)
+            self.assertAlmostEqual(c.geom.alpha_of(600), phi / 0.64, places=12)
+            # the pressure in Pa: p/rhoF scaled back by the case's rhoF
+            np.testing.assert_allclose(pr["p_mean"], 10.0 * (1 - pr["x"]) * rho_f, rtol=1e-8)
+        # the two cases differ by the factors their parameters imply
+        self.assertAlmostEqual(out[2.0e-3][0] / out[2.8e-3][0], (2.0 / 2.8) ** 2, places=9)
+        self.assertAlmostEqual(out[2.0e-3][1] / out[2.8e-3][1], 1000 / 1.205, places=6)
+
+    def test_missing_physical_key_is_named(self):
+        case, _ = self.make(2.8e-3, 1.205)
+        p = os.path.join(case, "caseParameters")
+        with open(p) as fh:
+            txt = "\n".join(l for l in fh.read().split("\n") if not l.startswith("rhoF"))
+        with open(p, "w") as fh:
+            fh.write(txt)
+        with self.assertRaises(KeyError) as cm:
+            pipeline.Case(case)
+        self.assertIn("rhoF", str(cm.exception))
+        self.assertIn("caseParameters", str(cm.exception))
+
+
+if __name__ == "__main__":
+    import unittest
+    unittest.main()
