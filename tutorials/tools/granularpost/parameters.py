@@ -255,17 +255,21 @@ def _conveying(p):
     if pav is not None and pav >= p["endTime"]:
         err.append("keyword pAverageFrom value %g: not inside the run (endTime %g s of gas flow); "
                    "allowed: [0, endTime)" % (pav, p["endTime"]))
-    if p["writeInterval"] > p["endTime"] + 1e-12:
-        err.append("keyword writeInterval value %g: longer than the run (endTime %g)"
-                   % (p["writeInterval"], p["endTime"]))
     return err
 
 
 def _timesteps(p):
     err = []
-    if "writeInterval" in p and "endTime" in p and p["writeInterval"] > p["endTime"] + 1e-12:
-        err.append("keyword writeInterval value %g: longer than the run (endTime %g)"
-                   % (p["writeInterval"], p["endTime"]))
+    if all(k in p for k in ("nz", "nBelow", "nBed", "nAbove")) and \
+            p["nz"] != p["nBelow"] + p["nBed"] + p["nAbove"]:
+        err.append("keyword nz value %d: must equal nBelow + nBed + nAbove = %d"
+                   % (p["nz"], p["nBelow"] + p["nBed"] + p["nAbove"]))
+    if "z0" in p and "height" in p and p["z0"] >= p["height"]:
+        err.append("keyword z0 value %g: the release height must lie inside the column "
+                   "(height %g)" % (p["z0"], p["height"]))
+    if "averageFrom" in p and "endTime" in p and p["averageFrom"] >= p["endTime"]:
+        err.append("keyword averageFrom value %g: not inside the run (endTime %g)"
+                   % (p["averageFrom"], p["endTime"]))
     return err
 
 
