@@ -28,8 +28,7 @@ sed -i 's/^voidFractionModel .*/voidFractionModel   neighbourhood;\nneighbourhoo
 run="$c/run-B-gradPno-Us0.05"
 "$GF_PYTHON" - "$run" <<'PY'
 import math, os, sys
-sys.path.insert(0, os.path.join(os.path.dirname(sys.argv[1]), "..", "common"))
-import foamio
+from granularpost import foamio
 run = sys.argv[1]
 p = foamio.read_params(os.path.join(run, "caseParameters"))
 n, nz = int(p["nxy"]), int(p["nz"])

@@ -1,4 +1,4 @@
-# Post-processing tools (tutorials/tools/granularpost and the command-line
+# Post-processing tools (python/granularpost and the command-line
 # scripts): python unittest, one ctest entry per test module, label unit.
 # Needs /usr/bin/python3 with numpy and matplotlib (python3-numpy,
 # python3-matplotlib); post_render also needs pvbatch (python3-paraview) and
@@ -10,5 +10,6 @@ foreach(t ${GF_POST_TESTS})
   add_test(NAME post_${t}
            COMMAND /usr/bin/python3 -m unittest -v tests.post.test_${t}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(post_${t} PROPERTIES LABELS unit TIMEOUT 300)
+  set_tests_properties(post_${t} PROPERTIES LABELS unit TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 endforeach()

@@ -7,8 +7,11 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TOOLS = os.path.join(ROOT, "tutorials", "tools")
-if TOOLS not in sys.path:
-    sys.path.insert(0, TOOLS)
+# the package: put on PYTHONPATH by etc/bashrc and by ctest; the scripts the
+# tests start inherit it
+PACKAGE = os.path.join(ROOT, "python")
+if PACKAGE not in os.environ.get("PYTHONPATH", "").split(os.pathsep):
+    raise ImportError("run the tests with %s on PYTHONPATH (. etc/bashrc, or ctest)" % PACKAGE)
 PY = "/usr/bin/python3"
 
 

@@ -2,17 +2,12 @@
 particles over their weight, from the coupling's per-step totals of every
 run segment (a killed segment's rows past the next segment's start were
 redone by it and are not counted twice)."""
-import importlib.util
 import math
 import os
 
 from tests.post import _util
 
-CHECK = os.path.join(_util.ROOT, "tutorials", "validation", "fluidizedBed",
-                     "checkFluidizedBed.py")
-spec = importlib.util.spec_from_file_location("checkFluidizedBed", CHECK)
-fb = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(fb)
+from granularpost import fluidizedbed as fb
 
 P = {"rhoP": 2500.0, "d": 1e-3, "averageFrom": 1.0}
 MG = 2500.0 * math.pi * 1e-9 / 6 * 9.81

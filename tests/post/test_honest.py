@@ -158,7 +158,7 @@ class TestParameters(_util.TmpDirCase):
         shutil.copyfile(os.path.join(VERTICAL, "caseParameters"), path)
         with open(path, "a") as fh:
             fh.write("kn 1e4;\n")
-        env = dict(os.environ, PYTHONPATH=_util.TOOLS)
+        env = dict(os.environ)
         r = subprocess.run([_util.PY, "-m", "granularpost.parameters", "check", path,
                             "--schema", SCHEMA], capture_output=True, text=True, env=env)
         self.assertEqual(r.returncode, 2)

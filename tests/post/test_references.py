@@ -1,4 +1,4 @@
-"""Reference solutions of the validation cases (tutorials/validation/common/
+"""Reference solutions of the validation cases (python/granularpost/
 references.py) against closed forms and hand calculations, so that a
 target the solver is judged by is itself checked."""
 import math
@@ -8,8 +8,7 @@ import unittest
 
 from tests.post import _util
 
-sys.path.insert(0, os.path.join(_util.ROOT, "tutorials", "validation", "common"))
-import references as R  # noqa: E402
+from granularpost import references as R
 
 # 1 mm glass in water (the liquid bed), 2.8 mm polypropylene in air
 GLASS = (1e-3, 2500.0, 1000.0, 1e-3)

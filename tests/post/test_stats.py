@@ -5,7 +5,7 @@ import unittest
 
 import numpy as np
 
-from tests.post import _util  # noqa: F401  (sets sys.path)
+from tests.post import _util  # noqa: F401  (checks PYTHONPATH)
 from granularpost import stats
 
 

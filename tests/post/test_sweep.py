@@ -24,8 +24,6 @@ echo "$name $(date +%s.%N) end $$" >> "$SWEEP_TEST_LOG"
 """
 
 MAKE_CASE = r"""
-import sys
-sys.path.insert(0, %r)
 import numpy as np
 from granularpost import caseio, synthetic as S
 p = caseio.read_case_parameters('.')
@@ -37,7 +35,7 @@ for k in range(60):
     frames.append(S.make_frame(g, xa, xt, vaxial=0.5 * float(p['Ugas']) + rng.normal(0, 0.05),
                                step=k * 1000))
 S.write_case('.', p, frames, dt=1e-5)
-""" % _util.TOOLS
+"""
 
 
 def alive(pid):

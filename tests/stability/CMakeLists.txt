@@ -7,5 +7,5 @@ foreach(group demStep restitution stiffness quiescent packedFloor gasStep lambda
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/extremes.py
                    --work ${CMAKE_BINARY_DIR}/cases/stability ${group})
   set_tests_properties(stability_${group} PROPERTIES LABELS stability TIMEOUT 600
-                       ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+                       ENVIRONMENT "GF_ROOT=${GF_ROOT};PYTHONPATH=${GF_ROOT}/python")
 endforeach()

@@ -32,9 +32,8 @@ import subprocess
 import sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tutorials", "tools"))
-import numpy as np  # noqa: E402
-from granularpost import casecopy, caseio, tradestudy  # noqa: E402
+import numpy as np
+from granularpost import casecopy, caseio, tradestudy
 
 BOX = os.path.join(ROOT, "tutorials", "validation", "momentumBox")
 PIPE = os.path.join(ROOT, "tutorials", "pneumaticConveying", "verticalPipe")

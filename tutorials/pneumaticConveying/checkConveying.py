@@ -14,9 +14,8 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "common"))
-import foamio  # noqa: E402
-from granularpost import runrecord  # noqa: E402
+from granularpost import foamio
+from granularpost import runrecord
 
 
 def last_dump(case):

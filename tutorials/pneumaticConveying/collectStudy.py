@@ -17,8 +17,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "tools")
 PY = sys.executable
-sys.path.insert(0, TOOLS)
-from granularpost import sweeprun  # noqa: E402
+from granularpost import sweeprun
 
 
 def rows_of(path):

@@ -11,7 +11,7 @@ gfPrepareRun "$schema" "$endT" "$dtF" || { gfVerdict 1 "${PWD##*/} (refused: not
 mkdir -p DEM/post
 gfWriteDemParams
 e=$(gfParam restitution); d=$(gfParam d); rho=$(gfParam rhoP); k=$(gfParam kn)
-R="$GF_PYTHON $GF_ROOT/tutorials/validation/common/restitution.py --d $d --rho $rho --k $k --e $e"
+R="$GF_PYTHON -m granularpost.restitution --d $d --rho $rho --k $k --e $e"
 {
     echo "variable etaPP equal $($R --pair particle | awk '$1=="eta"{print $2}')"
     echo "variable etaPW equal $($R --pair wall | awk '$1=="eta"{print $2}')"

@@ -12,10 +12,8 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "validation", "common"))
-sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-import foamio  # noqa: E402
-from granularpost.profiles import step_schedule  # noqa: E402
+from granularpost import foamio
+from granularpost.profiles import step_schedule
 
 
 def fail(path, key, msg):

@@ -5,8 +5,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import pipeline  # noqa: E402
+from granularpost import pipeline
 
 
 def main(argv=None):

@@ -13,8 +13,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import pipeline, plots, profiles  # noqa: E402
+from granularpost import pipeline, plots, profiles
 
 
 def main(argv=None):

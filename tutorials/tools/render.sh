@@ -17,7 +17,7 @@ PVBATCH="${PVBATCH:-pvbatch}"
 command -v "$PVBATCH" >/dev/null || { echo "render.sh: pvbatch not found" >&2; exit 2; }
 if ! ls "$case_dir"/DEM/post/*.vtk >/dev/null 2>&1; then
     echo "render.sh: no VTK dumps, converting text dumps"
-    "$PY" -c "import sys; sys.path.insert(0, '$here'); from granularpost import caseio; \
+    "$PY" -c "from granularpost import caseio; \
 print(len(caseio.dumps_to_vtk('$case_dir')), 'VTK files')"
 fi
 # ParaView opens the fluid case through an empty .foam file

@@ -6,8 +6,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import plots  # noqa: E402
+from granularpost import plots
 
 
 def main(argv=None):

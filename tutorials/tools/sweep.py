@@ -17,8 +17,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import sweeprun, tradestudy  # noqa: E402
+from granularpost import sweeprun, tradestudy
 
 
 def main(argv=None):

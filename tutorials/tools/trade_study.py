@@ -10,7 +10,7 @@ finest value, or --reference), and writes into the run directory:
                         value within the limits (--limit) marked
   trade_<setting>.png   cost versus error, Pareto front drawn
 
-Settings and error metrics: see granularpost/tradestudy.py.
+Settings and error metrics: see python/granularpost/tradestudy.py.
 
 Examples (vertical conveying, alpha 0.16, 14 m/s, 4 s of flow):
   trade_study.py --template tutorials/pneumaticConveying/verticalPipe \\
@@ -28,8 +28,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from granularpost import caseio, sweeprun, tradestudy as T  # noqa: E402
+from granularpost import caseio, sweeprun, tradestudy as T
 
 
 def parse_limits(specs, scene):

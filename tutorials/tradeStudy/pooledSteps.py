@@ -21,8 +21,7 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-from granularpost import tradestudy as T  # noqa: E402
+from granularpost import tradestudy as T
 
 POINTS = os.path.join(HERE, "results", "points")
 # (coupling step, shares, seed, archive stage/case, run directory under trade/)

@@ -20,9 +20,8 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
-import numpy as np  # noqa: E402
-from granularpost import caseio, tradestudy  # noqa: E402
+import numpy as np
+from granularpost import caseio, tradestudy
 
 
 def write_positions(suite_run, out):

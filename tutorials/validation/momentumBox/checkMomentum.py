@@ -20,8 +20,7 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-import foamio  # noqa: E402
+from granularpost import foamio
 
 
 def main(run):

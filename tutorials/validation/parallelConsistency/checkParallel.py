@@ -6,10 +6,8 @@ import re
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "fluidizedBed"))
-sys.path.insert(0, os.path.join(here, "..", "common"))
-import foamio  # noqa: E402
-from checkFluidizedBed import bed_porosity  # noqa: E402
+from granularpost import foamio
+from granularpost.fluidizedbed import bed_porosity
 
 
 def read_dump(f):

@@ -3,9 +3,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-import foamio  # noqa: E402
-import references as ref  # noqa: E402
+from granularpost import foamio
+from granularpost import references as ref
 
 
 def main(run):
