@@ -1,47 +1,99 @@
 #!/bin/bash
-# Interrupt-and-restart round trip on the vertical pipe: run A goes straight
-# from 0 to 0.02 s (writes every 0.01 s); run B is the same case stopped at
-# 0.01 s and restarted from that write to 0.02 s. Passes when B resumed from
-# the DEM restart (no second settling), kept every particle and every
-# earlier write, ended on the same DEM step as A, and its mean axial
-# particle velocity agrees with A's within 2 %. Positions are not compared:
-# the restart reads fields written to 10 digits and a dense packing
-# amplifies any difference within a few collision times (chaos).
+# Exact interrupt-and-restart round trip on the vertical pipe: run A goes
+# straight from 0 to 0.01 s of coupled flow (writes every 0.005 s); run B is
+# the same case stopped at the write at 0.005 s and restarted from it to
+# 0.01 s, 100 coupling steps (5e-5 s) after the restart point. A restart
+# must continue the run as if it had not stopped: passes when B resumed from
+# the DEM restart (no second settling), kept every write and the first
+# segment's logs, ended on the same DEM step as A with the same particles,
+# every particle's position (by id, from a dedicated full-precision dump)
+# within 1e-12 of the domain size of A's and the final fluid fields (U, p,
+# phi, voidfraction) within 1e-10 of their largest magnitude.
 set -u
 work="$1"
 . "$GF_ROOT/etc/bashrc"
-src="$GF_ROOT/tutorials/pneumaticConveying/verticalPipe"
+rel=tutorials/pneumaticConveying/verticalPipe
 rm -rf "$work"; mkdir -p "$work"
 prep() {
-    cp -r "$src" "$1"
-    sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime $2;/; s/^writeInterval .*/writeInterval 0.01;/" "$1/caseParameters"
+    # only the tracked files: the source directory may hold earlier outputs
+    local f dst
+    git -C "$GF_ROOT" ls-files -z "$rel" | while IFS= read -r -d '' f; do
+        dst="$1/${f#"$rel"/}"
+        mkdir -p "$(dirname "$dst")"
+        cp "$GF_ROOT/$f" "$dst"
+    done
+    [ -x "$1/Allrun" ] || { echo "FAIL: no tracked Allrun in $rel"; exit 1; }
+    sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime $2;/; s/^writeInterval .*/writeInterval 0.005;/" "$1/caseParameters"
+    # the tutorial's dump has 6 digits: one at every write with all 17
+    cat >>"$1/DEM/in.liggghts" <<'EOF'
+variable        exactEvery equal round(${writeInterval}/${dtDem})
+dump            exact all custom ${exactEvery} DEM/post/exact.*.txt id x y z vx vy vz
+dump_modify     exact sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
+EOF
 }
-prep "$work/A" 0.02
-prep "$work/B" 0.01
+prep "$work/A" 0.01
+prep "$work/B" 0.005
 (cd "$work/A" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run A"; exit 1; }
-(cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first half"; exit 1; }
-sed -i "s/^endTime .*/endTime 0.02;/" "$work/B/caseParameters"
+(cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first segment"; exit 1; }
+sed -i "s/^endTime .*/endTime 0.01;/" "$work/B/caseParameters"
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run B restart"; exit 1; }
-"$GF_PYTHON" - "$work" <<'PY'
-import glob, math, os, re, sys
+"$GF_PYTHON" - "$work" "$GF_ROOT/tutorials/validation/common" <<'PY'
+import glob, os, re, sys
 w = sys.argv[1]
-def last(case):
-    fs = glob.glob(os.path.join(case, "DEM", "post", "dump.*.txt"))
-    f = max(fs, key=lambda p: int(re.findall(r"dump\.(\d+)\.txt", p)[0]))
+sys.path.insert(0, sys.argv[2])
+import foamio  # noqa: E402
+ok = True
+def check(cond, what):
+    global ok
+    print(("ok   " if cond else "FAIL ") + what)
+    ok = ok and cond
+def last_dump(case):
+    fs = glob.glob(os.path.join(case, "DEM", "post", "exact.*.txt"))
+    f = max(fs, key=lambda p: int(re.findall(r"exact\.(\d+)\.txt", p)[0]))
     L = open(f).read().split("\n")
     i = [k for k, l in enumerate(L) if l.startswith("ITEM: ATOMS")][0]
-    rows = [l.split() for l in L[i + 1:] if l.strip()]
-    return int(L[1]), len(rows), sum(float(r[6]) for r in rows) / len(rows)
-sa, na, va = last(os.path.join(w, "A"))
-sb, nb, vb = last(os.path.join(w, "B"))
-log = open(os.path.join(w, "B", "log.liggghts")).read()
-resumed = "read_restart" in log and "Created orthogonal box" not in log
-writes = all(os.path.isdir(os.path.join(w, "B", t)) for t in ("0.01", "0.02"))
-dev = abs(va - vb) / abs(va)
-ok = resumed and writes and sa == sb and na == nb and dev < 0.02
-print(f"restart: resumed from DEM restart {resumed}, writes kept {writes}, "
-      f"final DEM step {sb} (uninterrupted {sa}), particles {nb} ({na}), mean "
-      f"axial velocity {vb:.4f} vs {va:.4f} m/s ({100 * dev:.2f} %, target 2 %)")
+    box = [tuple(map(float, L[k].split()[:2])) for k in range(i - 3, i)]
+    rows = {int(r[0]): [float(v) for v in r[1:]] for r in (l.split() for l in L[i + 1:] if l.strip())}
+    return int(L[1]), box, rows
+A, B = os.path.join(w, "A"), os.path.join(w, "B")
+sa, box, ra = last_dump(A)
+sb, _, rb = last_dump(B)
+p = foamio.read_params(os.path.join(A, "caseParameters"))
+axis = "xyz".index(p.get("pipeAxis", "y"))
+size = max(hi - lo for lo, hi in box)
+L = box[axis][1] - box[axis][0]
+dx = dv = 0.0
+for i in set(ra) & set(rb):
+    for k in range(3):
+        d = rb[i][k] - ra[i][k]
+        if k == axis:  # periodic along the pipe: the nearest image
+            d -= L * round(d / L)
+        dx = max(dx, abs(d))
+        dv = max(dv, abs(rb[i][3 + k] - ra[i][3 + k]))
+vmax = max(max(abs(v) for v in r[3:]) for r in ra.values())
+log = open(os.path.join(B, "log.liggghts")).read()
+check("read_restart" in log and "Created orthogonal box" not in log,
+      "B resumed from the DEM restart (no second settling)")
+check(all(os.path.isdir(os.path.join(B, t)) for t in ("0.005", "0.01")), "B kept the writes 0.005 and 0.01")
+for f in ("log.voidFractionPimpleFoam.1", "log.liggghts.1"):
+    check(os.path.isfile(os.path.join(B, f)), "first segment's %s kept" % f)
+check(sa == sb, "final DEM step %d (uninterrupted %d)" % (sb, sa))
+check(set(ra) == set(rb), "same particles (%d, uninterrupted %d)" % (len(rb), len(ra)))
+print("    max position difference %.3e m = %.3e of the domain size %g m (target 1e-12); "
+      "max velocity difference %.3e m/s (%.3e of the largest %.3g m/s)"
+      % (dx, dx / size, size, dv, dv / vmax, vmax))
+check(dx <= 1e-12 * size, "positions within 1e-12 of the domain size")
+t = foamio.latest_time(A)
+check(t == foamio.latest_time(B), "same final fluid time %s" % t)
+for name in ("U", "p", "phi", "voidfraction"):
+    fa = foamio.read_internal(os.path.join(A, t, name))
+    fb = foamio.read_internal(os.path.join(B, t, name))
+    flat = lambda f: [c for v in f for c in (v if isinstance(v, tuple) else (v,))]
+    fa, fb = flat(fa), flat(fb)
+    scale = max(max(abs(v) for v in fa), 1e-300)
+    dev = max(abs(a - b) for a, b in zip(fa, fb)) / scale if len(fa) == len(fb) else float("inf")
+    check(dev <= 1e-10, "final %s within 1e-10 of its largest magnitude (%.3e)" % (name, dev))
+print("restart: max position difference %.3e of the domain size" % (dx / size))
 print("PASS: restartRoundTrip" if ok else "FAIL: restartRoundTrip")
 sys.exit(0 if ok else 1)
 PY
