@@ -75,8 +75,12 @@ void demEngine::enableCoupling() {
   // cell number, -1 none): migrates with its atom, starts the next search
   if (lmp_->modify->find_fix("cfdCell") < 0)
     command("fix cfdCell all property/atom cfdCell scalar yes no no -1");
+  // the total force and torque at a restart write, for the next set-up
+  if (lmp_->modify->find_fix("cfdHeld") < 0)
+    command("fix cfdHeld all property/atom cfdHeld vector yes no no "
+            "0 0 0 0 0 0 0");
   if (lmp_->modify->find_fix("cfdCouple") < 0)
-    command("fix cfdCouple all couple/granular property cfdForce");
+    command("fix cfdCouple all couple/granular property cfdForce held cfdHeld");
   int ifix = lmp_->modify->find_fix("cfdCouple");
   fix_ = dynamic_cast<LAMMPS_NS::FixCoupleGranular *>(lmp_->modify->fix[ifix]);
   fix_->init();
@@ -91,6 +95,20 @@ void demEngine::run(long n) {
     std::snprintf(line, sizeof(line), "run %ld pre no post no", n);
   }
   command(line);
+}
+
+void demEngine::writeRestart(const std::string &file) {
+  fix_->hold();
+  command("write_restart " + file);
+  // A restart from this file sets up its first run: neighbour lists, atom
+  // sort, ghosts, forces (the fix puts the held totals back). The run that
+  // goes on sets up too, since LIGGGHTS carries a contact's tangential
+  // history over a neighbour rebuild only if the pair overlaps then: the
+  // rebuild times shape the trajectory (1e-6 m after 100 coupling steps in
+  // the vertical pipe), so both must rebuild here to continue bit for bit.
+  // The set-up also renews what write_restart's exchange and borders left
+  // behind the neighbour lists.
+  ranOnce_ = false;
 }
 
 double demEngine::timeStep() const { return lmp_->update->dt; }

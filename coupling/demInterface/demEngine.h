@@ -33,6 +33,10 @@ public:
   // Advances n DEM steps with the forces held fixed.
   void run(long n);
 
+  // write_restart to file, continued exactly by a run restarted from it
+  // and by the next run() here
+  void writeRestart(const std::string &file);
+
   double timeStep() const;
   double time() const; // elapsed simulated time of the DEM
   long step() const;

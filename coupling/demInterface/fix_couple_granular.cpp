@@ -12,21 +12,28 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixCoupleGranular::FixCoupleGranular(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), property(nullptr), ftotalFlag(0) {
+    : Fix(lmp, narg, arg), property(nullptr), held(nullptr), ftotalFlag(0) {
   std::strcpy(propertyName, "cfdForce");
+  heldName[0] = '\0';
   int iarg = 3;
   while (iarg < narg) {
-    if (std::strcmp(arg[iarg], "property") == 0) {
-      if (iarg + 1 >= narg || std::strlen(arg[iarg + 1]) >= 64)
-        error->all(FLERR, "Illegal fix couple/granular command: keyword "
-                          "'property' needs a name (< 64 characters)");
-      std::strcpy(propertyName, arg[iarg + 1]);
+    const bool isProperty = std::strcmp(arg[iarg], "property") == 0;
+    if (isProperty || std::strcmp(arg[iarg], "held") == 0) {
+      if (iarg + 1 >= narg || std::strlen(arg[iarg + 1]) >= 64) {
+        char msg[256];
+        std::snprintf(msg, sizeof(msg),
+                      "Illegal fix couple/granular command: keyword '%s' "
+                      "needs a name (< 64 characters)",
+                      arg[iarg]);
+        error->all(FLERR, msg);
+      }
+      std::strcpy(isProperty ? propertyName : heldName, arg[iarg + 1]);
       iarg += 2;
     } else {
       char msg[256];
       std::snprintf(msg, sizeof(msg),
                     "Illegal fix couple/granular command: unknown keyword "
-                    "'%s' (allowed: property)",
+                    "'%s' (allowed: property, held)",
                     arg[iarg]);
       error->all(FLERR, msg);
     }
@@ -49,9 +56,55 @@ void FixCoupleGranular::init() {
   if (!property)
     error->all(FLERR, "fix couple/granular: keyword 'property' must name a "
                       "fix property/atom");
+  held = nullptr;
+  if (heldName[0]) {
+    ifix = modify->find_fix(heldName);
+    if (ifix >= 0)
+      held = dynamic_cast<FixPropertyAtom *>(modify->fix[ifix]);
+    if (!held || held->get_nvalues() != 7)
+      error->all(FLERR, "fix couple/granular: keyword 'held' must name a "
+                        "fix property/atom vector of 7 values");
+  }
 }
 
-void FixCoupleGranular::setup(int vflag) { post_force(vflag); }
+void FixCoupleGranular::setup(int vflag) {
+  post_force(vflag);
+  if (!held)
+    return;
+  // Fixes that add forces come before this one (the coupling creates it
+  // after the input script), so the held totals replace all of them
+  double **f = atom->f;
+  double **t = atom->torque;
+  double **h = held->array_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (h[i][6] == 0.0)
+      continue;
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] = h[i][k];
+      if (t)
+        t[i][k] = h[i][3 + k];
+    }
+    // once: a later set-up without a hold (a new input command) recomputes
+    h[i][6] = 0.0;
+  }
+}
+
+void FixCoupleGranular::hold() {
+  if (!property)
+    init();
+  if (!held)
+    error->all(FLERR, "fix couple/granular: hold needs keyword 'held'");
+  double **f = atom->f;
+  double **t = atom->torque;
+  double **h = held->array_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      h[i][k] = f[i][k];
+      h[i][3 + k] = t ? t[i][k] : 0.0;
+    }
+    h[i][6] = 1.0;
+  }
+}
 
 double **FixCoupleGranular::force() {
   if (!property)

@@ -877,7 +877,7 @@ void Foam::granular::granularCoupling::write() const
     if (Pstream::master()) mkDir("DEM/restart");
     const fileName dir("DEM/restart");
     const word tn(mesh_.time().timeName());
-    dem_->command("write_restart " + dir/("liggghts.restart." + tn));
+    dem_->writeRestart(dir/("liggghts.restart." + tn));
 
     scalar wall, cpu;
     scalarList t, c;
