@@ -37,11 +37,10 @@ prep "$work/B" 0.005
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first segment"; exit 1; }
 sed -i "s/^endTime .*/endTime 0.01;/" "$work/B/caseParameters"
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run B restart"; exit 1; }
-"$GF_PYTHON" - "$work" "$GF_ROOT/tutorials/validation/common" <<'PY'
+"$GF_PYTHON" - "$work" <<'PY'
 import glob, os, re, sys
+from granularpost import foamio
 w = sys.argv[1]
-sys.path.insert(0, sys.argv[2])
-import foamio  # noqa: E402
 ok = True
 def check(cond, what):
     global ok
