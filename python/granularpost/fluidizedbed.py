@@ -78,6 +78,6 @@ def weight_share(run, p):
     kept = [r for r in kept if r[0] >= p["averageFrom"]]
     if not kept:
         return None
-    g = 9.81  # DEM/in.liggghts: fix gravity 9.81
+    g = foamio.gravity(run)
     mg = p["rhoP"] * math.pi * p["d"] ** 3 / 6 * g
     return sum(fz / (n * mg) for _, fz, n in kept) / len(kept)

@@ -67,3 +67,13 @@ def solid_volume_gap(time_dir, ncells, vcell, v_particles):
     """|relative gap| of solid_volume_balance; None without voidfraction."""
     b = solid_volume_balance(time_dir, ncells, vcell, v_particles)
     return None if b is None else abs(b[0])
+
+
+def gravity(case):
+    """|g| of a case, from its constant/g (OpenFOAM's uniform value)."""
+    path = os.path.join(case, "constant", "g")
+    with open(path) as fh:
+        m = re.search(r"value\s*\(\s*([^)]*)\)", fh.read())
+    if not m:
+        raise ValueError("%s: no value (gx gy gz) entry" % path)
+    return sum(float(x) ** 2 for x in m.group(1).split()) ** 0.5

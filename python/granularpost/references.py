@@ -6,7 +6,7 @@ SPEC.md section 3 (Di Felice), Ergun (1952) and Richardson-Zaki (1954).
 """
 import math
 
-G = 9.81
+G = 9.81  # default only: the checks pass the case's own |g| (constant/g)
 
 
 def di_felice_chi(re):
@@ -41,22 +41,22 @@ def bisect(f, a, b, tol=1e-14, itmax=400):
     return 0.5 * (a + b)
 
 
-def terminal_slip(d, rho_p, rho, mu, eps=1.0, pairing="B"):
+def terminal_slip(d, rho_p, rho, mu, eps=1.0, pairing="B", g=G):
     """Slip speed at which drag balances the buoyant weight."""
     r = d / 2
     vp = math.pi * d ** 3 / 6
-    w = (rho_p - rho) * vp * G
+    w = (rho_p - rho) * vp * g
     return bisect(lambda s: di_felice_force(r, eps, s, rho, mu, pairing) - w,
                   1e-12, 1e3)
 
 
-def settling_history(d, rho_p, rho, mu, t_end, dt, eps=1.0, pairing="B"):
+def settling_history(d, rho_p, rho, mu, t_end, dt, eps=1.0, pairing="B", g=G):
     """Velocity history of a sphere released from rest in quiescent fluid,
     m dv/dt = (m - rho V) g - f(v): classical RK4."""
     r = d / 2
     vp = math.pi * d ** 3 / 6
     m = rho_p * vp
-    w = (rho_p - rho) * vp * G
+    w = (rho_p - rho) * vp * g
 
     def acc(v):
         return (w - di_felice_force(r, eps, v, rho, mu, pairing)) / m
@@ -81,7 +81,7 @@ def ergun_dp_per_length(us, eps, d, rho, mu):
             + 1.75 * rho * (1 - eps) * us * us / (eps ** 3 * d))
 
 
-def homogeneous_bed_porosity(us, d, rho_p, rho, mu, pairing="B"):
+def homogeneous_bed_porosity(us, d, rho_p, rho, mu, pairing="B", g=G):
     """Porosity at which the fluid force on each particle of a homogeneous
     fluidized bed carries its buoyant weight (interstitial slip us/eps).
 
@@ -91,23 +91,23 @@ def homogeneous_bed_porosity(us, d, rho_p, rho, mu, pairing="B"):
     balance reads f_d = buoyant weight instead: bed_porosity_drag_only."""
     r = d / 2
     vp = math.pi * d ** 3 / 6
-    w = (rho_p - rho) * vp * G
+    w = (rho_p - rho) * vp * g
     return bisect(lambda e: w - di_felice_force(r, e, us / e, rho, mu, "B"),
                   0.2, 0.999999)
 
 
-def bed_porosity_drag_only(us, d, rho_p, rho, mu):
+def bed_porosity_drag_only(us, d, rho_p, rho, mu, g=G):
     """Porosity when particles get only the eps^(2-chi) drag (pairing A
     without its pressure-gradient force): drag alone must carry the
     buoyant weight."""
     r = d / 2
     vp = math.pi * d ** 3 / 6
-    w = (rho_p - rho) * vp * G
+    w = (rho_p - rho) * vp * g
     return bisect(lambda e: w - di_felice_force(r, e, us / e, rho, mu, "A"),
                   0.2, 0.999999)
 
 
-def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="RZ1954"):
+def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="RZ1954", g=G):
     """Richardson-Zaki: us = vt eps^n, n from the terminal Reynolds number.
     correlation: "RZ1954" (Richardson and Zaki's own piecewise n(Re_t), no
     wall: 4.65 / 4.35 Re^-0.03 / 4.45 Re^-0.1 / 2.39 below 0.2 / 1 / 500 /
@@ -115,7 +115,7 @@ def richardson_zaki_porosity(us, d, rho_p, rho, mu, correlation="RZ1954"):
     data: n = (4.7 + 0.41 Re^0.75)/(1 + 0.175 Re^0.75)). Near minimum fluidization the two
     differ by several per cent in eps (3 % for 1 mm glass in water at
     0.01 m/s), a spread of the reference itself."""
-    vt = terminal_slip(d, rho_p, rho, mu)
+    vt = terminal_slip(d, rho_p, rho, mu, g=g)
     re = rho * vt * d / mu
     if correlation == "Rowe":
         n = (4.7 + 0.41 * re ** 0.75) / (1 + 0.175 * re ** 0.75)

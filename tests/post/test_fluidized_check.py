@@ -24,7 +24,24 @@ def write_segment(run, start, rows):
             fh.write("%g 0 0 %.17g 0 0 %.17g 0 0 0 0 0 0 100 0\n" % (t, -fz, fz))
 
 
+def write_gravity(run, g):
+    os.makedirs(os.path.join(run, "constant"), exist_ok=True)
+    with open(os.path.join(run, "constant", "g"), "w") as fh:
+        fh.write("FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; "
+                 "object g; }\ndimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -%.17g);\n" % g)
+
+
 class WeightShare(_util.TmpDirCase):
+    def setUp(self):
+        super().setUp()
+        write_gravity(self.tmp, 9.81)
+
+    def test_gravity_of_the_run(self):
+        # the same forces against half the gravity carry twice the share
+        write_segment(self.tmp, 0, [(1.0, 1.0), (1.5, 1.0)])
+        write_gravity(self.tmp, 4.905)
+        self.assertAlmostEqual(fb.weight_share(self.tmp, P), 2.0, places=12)
+
     def test_no_totals(self):
         self.assertIsNone(fb.weight_share(self.tmp, P))
 

@@ -30,6 +30,7 @@ def main(runs):
     for point, members in groups.items():
         run = members[0]
         p = foamio.read_params(os.path.join(run, "caseParameters"))
+        g = foamio.gravity(run)  # the run's own |g|
         cp = open(os.path.join(run, "constant", "couplingProperties")).read()
         model = re.search(r"modelType\s+(\w+);", cp).group(1)
         gradp = re.search(r"pressureGradientForce\s+(\w+);", cp).group(1)
@@ -53,12 +54,12 @@ def main(runs):
                 print(f"{r}: eps = {m:.4f} +- {sd:.4f} ({n} dumps)")
         eps = sum(means) / len(means)
         sd = max(sds)
-        e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu)
+        e_bal = ref.homogeneous_bed_porosity(us, d, rp, rho, mu, g=g)
         # the target: Richardson and Zaki's own n(Re_t); Rowe's later fit
         # is printed for the spread of the reference (3 % in eps at 0.01 m/s)
-        e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "RZ1954")
-        e_rowe, nrowe, _ = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "Rowe")
-        e_wrong = ref.bed_porosity_drag_only(us, d, rp, rho, mu)
+        e_rz, nrz, vt = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "RZ1954", g=g)
+        e_rowe, nrowe, _ = ref.richardson_zaki_porosity(us, d, rp, rho, mu, "Rowe", g=g)
+        e_wrong = ref.bed_porosity_drag_only(us, d, rp, rho, mu, g=g)
         err_bal = abs(eps - e_bal) / e_bal
         err_rz = abs(eps - e_rz) / e_rz
         consistent = model == "B" or (model == "A" and gradp in ("yes", "on", "true"))
@@ -77,7 +78,7 @@ def main(runs):
             lo, hi = us, 1.0
             for _ in range(60):
                 mid = 0.5 * (lo + hi)
-                if ref.homogeneous_bed_porosity(mid, d, rp, rho, mu) < eps:
+                if ref.homogeneous_bed_porosity(mid, d, rp, rho, mu, g=g) < eps:
                     lo = mid
                 else:
                     hi = mid

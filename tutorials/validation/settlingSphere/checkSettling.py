@@ -21,9 +21,10 @@ def main(run):
         t, z, vz = map(float, line.split())
         data.append((t, -vz))
     t0 = data[0][0] - p["dtFluid"]
-    vt = ref.terminal_slip(d, rho_p, rho, mu, eps)
+    g = foamio.gravity(run)  # the run's own |g|
+    vt = ref.terminal_slip(d, rho_p, rho, mu, eps, g=g)
     hist = ref.settling_history(d, rho_p, rho, mu, data[-1][0] - t0 + p["dtFluid"],
-                                p["dtFluid"] / 20, eps)
+                                p["dtFluid"] / 20, eps, g=g)
     dt_h = p["dtFluid"] / 20
 
     def v_ode(t):
