@@ -81,6 +81,23 @@ def copy_case(src, dst):
     return "cleaned"
 
 
+def ensure_copy(src, dst):
+    """copy_case unless dst exists; safe when several processes (parallel
+    tests, sweep points) want the same shared directory at once: each copies
+    into a directory of its own and renames it into place, which is atomic."""
+    if os.path.isdir(dst):
+        return
+    tmp = "%s.tmp%d" % (dst, os.getpid())
+    shutil.rmtree(tmp, ignore_errors=True)
+    copy_case(src, tmp)
+    try:
+        os.rename(tmp, dst)
+    except OSError:
+        shutil.rmtree(tmp, ignore_errors=True)   # another process was first
+        if not os.path.isdir(dst):
+            raise
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 2:

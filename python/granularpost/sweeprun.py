@@ -263,10 +263,10 @@ class Sweep(object):
         os.makedirs(self.rundir, exist_ok=True)
         # the cases' Allrun find the suite through GF_ROOT
         os.environ.setdefault("GF_ROOT", SUITE_ROOT)
-        # validation checkers import their shared references from ../common
+        # validation cases read the family's shared files from ../common
         common = os.path.join(os.path.dirname(self.template), "common")
-        if os.path.isdir(common) and not os.path.isdir(os.path.join(self.rundir, "common")):
-            casecopy.copy_case(common, os.path.join(self.rundir, "common"))
+        if os.path.isdir(common):
+            casecopy.ensure_copy(common, os.path.join(self.rundir, "common"))
         self.load_table()
         pts = self.points()
         self.order = [n for n, _ in pts]

@@ -1,17 +1,19 @@
 #!/bin/bash
 # Runs a tutorial case in a scratch copy (the source tree stays clean),
 # optionally overriding caseParameters entries: runCase.sh CASE WORK [key=value ...]
-# Passes when the case's Allrun ends with PASS.
+# The copy is WORK/<case name>, beside its own copy of the family's common/
+# (so tests running at once share nothing). Passes when the case's Allrun
+# ends with PASS.
 set -u
-case="$1"; work="$2"; shift 2
+case="$1"; top="$2"; shift 2
 . "$GF_ROOT/etc/bashrc"; . "$GF_ROOT/etc/caseFunctions"
-rm -rf "$work"; mkdir -p "$(dirname "$work")"
+rm -rf "$top"; mkdir -p "$top"
+work="$top/$(basename "$case")"
 # the case's source files only, whatever earlier runs left in the tree
 gfCopyCase "$case" "$work" || exit 1
-# validation checkers import the shared references from ../common
+# validation cases read the family's shared files from ../common
 if [ -d "$(dirname "$case")/common" ]; then
-    rm -rf "$(dirname "$work")/common"
-    gfCopyCase "$(dirname "$case")/common" "$(dirname "$work")/common" || exit 1
+    gfCopyCase "$(dirname "$case")/common" "$top/common" || exit 1
 fi
 for kv in "$@"; do
     k="${kv%%=*}"; v="${kv#*=}"

@@ -116,10 +116,10 @@ GROUPS = {
 def prepare(work, name, template, edits, opt):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
-    # validation checkers import the shared references from ../common
+    # validation cases read the family's shared files from ../common
     common = os.path.join(os.path.dirname(template), "common")
-    if os.path.isdir(common) and not os.path.isdir(os.path.join(work, "common")):
-        casecopy.copy_case(common, os.path.join(work, "common"))
+    if os.path.isdir(common):
+        casecopy.ensure_copy(common, os.path.join(work, "common"))
     # the template's source files only, whatever earlier runs left there
     casecopy.copy_case(template, case)
     caseio.set_case_parameters(os.path.join(case, "caseParameters"),
