@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from . import caseio, plots, profiles, regime, stats
+from . import caseio, metrics, plots, profiles, regime, stats
 
 
 def _json_default(o):
@@ -228,4 +228,30 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=None,
                               os.path.join(out, "snapshots"), "--max", str(render_frames)])
         summary["render"] = "ok" if rc == 0 else "failed (rc %d)" % rc
     write_json(os.path.join(out, "summary.json"), summary)
+    write_metrics(out, case, summary, prof)
     return summary
+
+
+def write_metrics(out, case, summary, prof):
+    """results/metrics.json: the run's figures with units."""
+    ss = summary["steady_state"]
+    steady = bool(ss.get("ok")) and ss.get("t_steady") is not None and \
+        math.isfinite(float(ss.get("t_steady") or float("nan")))
+    m = {
+        "Q": metrics.entry(ss.get("mean"), "kg/s", "solid mass flow rate, mean from tSteady "
+                           "(Q = sum m v_axial / L)", se=ss.get("se")),
+        "Qstar": metrics.entry(ss.get("mean_star"), "-", "Q over the rate if every particle "
+                               "moved at the gas inlet velocity", se=ss.get("se_star")),
+        "tSteady": metrics.entry(ss.get("t_steady"), "s", "start of the steady state (time "
+                                 "since the DEM start, settling included)"),
+        "steady": metrics.entry(steady, "-", "a steady state was reached within the run"),
+        "regime": metrics.entry(summary.get("regime"), "-", "flow regime (classifier)"),
+        "phiProfile": metrics.entry(list(prof["phi"]), "-", "solid volume fraction in strips "
+                                    "parallel to the axis, time-averaged from tSteady"),
+        "phiMean": metrics.entry(float(np.mean(prof["phi"])), "-", "mean solid volume fraction"),
+    }
+    pr = summary.get("pressure", {})
+    if "dp_inlet_outlet" in pr:
+        m["dp"] = metrics.entry(pr["dp_inlet_outlet"], "Pa", "pressure drop inlet - outlet (%s)"
+                                % pr.get("dp_from", ""))
+    metrics.write(out, "conveying", case.path, m)

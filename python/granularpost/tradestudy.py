@@ -47,7 +47,7 @@ import math
 import os
 import re
 
-from . import caseio
+from . import caseio, metrics
 
 SETTINGS = ("demStep", "stiffness", "demPerFluid", "courant", "voidFraction",
             "coupling", "cellSize")
@@ -276,6 +276,14 @@ def solver_cost(case, solver="voidFractionPimpleFoam", detail=False):
 def conveying_metrics(case):
     """Steady flow rate (+SE), concentration profile and pressure drop from
     the suite's post-processing (results/ of postprocess_case.py)."""
+    try:
+        _, m = metrics.read(case)
+        return {"flowRate": metrics.value(m, "Q"), "flowRateSE": metrics.value(m, "Q", "se"),
+                "profile": metrics.value(m, "phiProfile") or [],
+                "pressureDrop": metrics.value(m, "dp")}
+    except FileNotFoundError:
+        pass
+    # runs post-processed before metrics.json existed
     with open(os.path.join(case, "results", "summary.json")) as fh:
         s = json.load(fh)
     ss = s.get("steady_state", {})
@@ -307,10 +315,8 @@ def settling_metrics(case):
 
 def fluidized_metrics(case):
     """Mean bed porosity from the checker's results/metrics.json."""
-    files = sorted(glob.glob(os.path.join(case, "run-*", "results", "metrics.json")))
-    with open(files[0] if files else os.path.join(case, "results", "metrics.json")) as fh:
-        m = json.load(fh)
-    return {"porosity": m.get("porosity")}
+    _, m = metrics.read(case)
+    return {"porosity": metrics.value(m, "porosity")}
 
 
 SCENES = {"conveying": conveying_metrics, "settling": settling_metrics,

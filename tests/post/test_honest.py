@@ -325,6 +325,21 @@ class TestPostprocessReadsCase(_util.TmpDirCase):
         self.assertAlmostEqual(out[2.0e-3][0] / out[2.8e-3][0], (2.0 / 2.8) ** 2, places=9)
         self.assertAlmostEqual(out[2.0e-3][1] / out[2.8e-3][1], 1000 / 1.205, places=6)
 
+    def test_metrics_json_has_units(self):
+        from granularpost import metrics
+        case, _ = self.make(2.0e-3, 1000.0)
+        pipeline.postprocess(case, log=lambda *a: None)
+        scene, m = metrics.read(case)
+        self.assertEqual(scene, "conveying")
+        for name, unit in (("Q", "kg/s"), ("Qstar", "-"), ("tSteady", "s"), ("dp", "Pa"),
+                           ("phiProfile", "-"), ("regime", "-")):
+            self.assertEqual(m[name]["unit"], unit, name)
+        # 600 particles moving at 2 m/s in a 1 m pipe: Q = N m v / L
+        mass = 2000.0 * math.pi / 6 * 2.0e-3 ** 3
+        # (dumps hold masses to 10 digits)
+        self.assertAlmostEqual(m["Q"]["value"] / (600 * mass * 2.0 / 1.0), 1.0, places=9)
+        self.assertAlmostEqual(m["Qstar"]["value"], 2.0 / 14, places=9)
+
     def test_missing_physical_key_is_named(self):
         case, _ = self.make(2.8e-3, 1.205)
         p = os.path.join(case, "caseParameters")

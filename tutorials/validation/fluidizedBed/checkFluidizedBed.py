@@ -12,7 +12,7 @@ import os
 import re
 import sys
 
-from granularpost import foamio
+from granularpost import foamio, metrics
 from granularpost import references as ref
 from granularpost.fluidizedbed import bed_porosity, solid_volume_error, weight_share
 
@@ -42,10 +42,14 @@ def main(runs):
             pr = foamio.read_params(os.path.join(r, "caseParameters"))
             m, sd, n = bed_porosity(r, pr)
             shares.append(weight_share(r, pr))
-            # for the trade-study tool (tutorials/tools/trade_study.py)
-            os.makedirs(os.path.join(r, "results"), exist_ok=True)
-            with open(os.path.join(r, "results", "metrics.json"), "w") as fh:
-                json.dump({"porosity": m, "porositySD": sd, "nDumps": n}, fh)
+            # for sweeps and the trade-study tool (tutorials/tools/trade_study.py)
+            metrics.write(os.path.join(r, "results"), "fluidizedBed", r, {
+                "porosity": metrics.entry(m, "-", "bed porosity, middle half of the bed, mean "
+                                          "of the dumps after averageFrom", se=sd / n ** 0.5),
+                "porositySD": metrics.entry(sd, "-", "spread of the dumps' porosity"),
+                "nDumps": metrics.entry(n, "-", "dumps averaged"),
+                "weightShare": metrics.entry(weight_share(r, pr), "-", "share of the bed's "
+                                             "weight the fluid carries (momentumBudget yes)")})
             means.append(m)
             sds.append(sd)
             ndumps += n
