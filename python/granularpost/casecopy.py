@@ -54,13 +54,107 @@ def tracked_files(src):
     return files if top else None
 
 
+TEMPLATE_FILE = "caseTemplate"
+# written from the parameters at run time (granularpost.pipecase)
+GENERATED = ["system/parameters", "constant/g", "DEM/in.params", "DEM/in.damping",
+             "DEM/in.scene", "0/U"]
+
+
+def template_of(case):
+    """The template directory a thin case names in its caseTemplate file
+    (a path relative to the suite's top), or None."""
+    f = os.path.join(case, TEMPLATE_FILE)
+    if not os.path.isfile(f):
+        return None
+    with open(f) as fh:
+        rel = fh.read().strip()
+    root = os.environ.get("GF_ROOT") or os.path.abspath(
+        os.path.join(os.path.dirname(__file__), "..", ".."))
+    t = os.path.join(root, rel)
+    if not os.path.isdir(t):
+        raise FileNotFoundError("%s: template %s not found (GF_ROOT %s)" % (f, t, root))
+    return t
+
+
+def _source_files(src):
+    files = tracked_files(src)
+    if files:
+        return files
+    out = []
+    for r, dirs, fs in os.walk(src):
+        rel = os.path.relpath(r, src)
+        dirs[:] = [d for d in dirs if not _is_output(os.path.normpath(os.path.join(rel, d))
+                                                     if rel != "." else d)]
+        for f in fs:
+            p = os.path.normpath(os.path.join(rel, f)) if rel != "." else f
+            if not _is_output(p):
+                out.append(p)
+    return out
+
+
+def instantiate(case, log=print):
+    """Copy the template's files that a thin case does not have yet (a file
+    the case holds, edited or its own, wins); returns the files copied."""
+    t = template_of(case)
+    if t is None:
+        return []
+    done = []
+    for rel in _source_files(t):
+        d = os.path.join(case, rel)
+        if not os.path.lexists(d):
+            os.makedirs(os.path.dirname(d) or case, exist_ok=True)
+            shutil.copy2(os.path.join(t, rel), d)
+            done.append(rel)
+    return done
+
+
+def clean_template(case, log=print):
+    """Remove what instantiate copied (where still equal to the template's
+    file) and the files written from the parameters; an edited copy is kept
+    and named."""
+    t = template_of(case)
+    if t is None:
+        return
+    import filecmp
+    for rel in _source_files(t):
+        d = os.path.join(case, rel)
+        if not os.path.isfile(d) or rel in (tracked_files(case) or []):
+            continue
+        if filecmp.cmp(d, os.path.join(t, rel), shallow=False):
+            os.remove(d)
+        else:
+            log("%s: kept %s (edited: differs from the template's)" % (case, rel))
+    for rel in GENERATED:
+        p = os.path.join(case, rel)
+        if os.path.isfile(p):
+            os.remove(p)
+    for r, dirs, fs in sorted(os.walk(case, topdown=False)):
+        if r != case and not os.listdir(r):
+            os.rmdir(r)
+
+
 def copy_case(src, dst):
-    """Copies src to dst (which must not exist); returns 'git' or 'cleaned'."""
+    """Copies src to dst (which must not exist); returns 'git' or 'cleaned'.
+    A thin case (one naming a caseTemplate) is copied onto its template's
+    files, so the copy is a whole case whose dictionaries can be edited."""
     src = os.path.abspath(src)
     if not os.path.isdir(src):
         raise FileNotFoundError("%s: no such case directory" % src)
     if os.path.exists(dst):
         raise FileExistsError("%s exists: copy into a new directory" % dst)
+    t = template_of(src)
+    if t is not None:
+        for rel in _source_files(t):
+            d = os.path.join(dst, rel)
+            os.makedirs(os.path.dirname(d), exist_ok=True)
+            shutil.copy2(os.path.join(t, rel), d)
+        for rel in _source_files(src):
+            if rel in GENERATED or not os.path.lexists(os.path.join(src, rel)):
+                continue
+            d = os.path.join(dst, rel)
+            os.makedirs(os.path.dirname(d) or dst, exist_ok=True)
+            shutil.copy2(os.path.join(src, rel), d, follow_symlinks=False)
+        return "git" if tracked_files(src) else "cleaned"
     files = tracked_files(src)
     if files:
         for rel in files:
@@ -100,6 +194,16 @@ def ensure_copy(src, dst):
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    if len(argv) == 2 and argv[0] in ("instantiate", "clean-template"):
+        try:
+            if argv[0] == "instantiate":
+                instantiate(argv[1])
+            else:
+                clean_template(argv[1])
+        except OSError as e:
+            sys.stderr.write("casecopy: %s\n" % e)
+            return 1
+        return 0
     if len(argv) != 2:
         sys.stderr.write(__doc__)
         return 2

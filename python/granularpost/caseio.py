@@ -32,7 +32,7 @@ DEFAULT_PARAMETERS = {
     "nuF": 1.4938e-05,
 }
 # what post-processing needs from the case that ran, never from defaults
-PHYSICAL_KEYS = ("d", "rhoP", "rhoF", "pipeWidth", "pipeLength", "pipeAxis")
+PHYSICAL_KEYS = ("d", "rhoP", "rhoF", "pipeWidth", "pipeLength")
 
 
 # --------------------------------------------------------------------------
@@ -66,6 +66,13 @@ def read_case_parameters(path, defaults=True):
     if os.path.isdir(path):
         path = os.path.join(path, "caseParameters")
     params = dict(DEFAULT_PARAMETERS) if defaults else {}
+    # the defaults the case itself declares (its caseParameters.schema)
+    schema = os.path.join(os.path.dirname(os.path.abspath(path)), "caseParameters.schema")
+    if os.path.exists(schema):
+        from . import parameters
+        for k in parameters.read_schema(schema)[0].values():
+            if k.default not in ("required", "none"):
+                params[k.name] = _convert(k.default)
     if not os.path.exists(path):
         if defaults:
             return params
@@ -120,7 +127,13 @@ def _need(params, key, what):
 def case_parameters(case):
     """The parameters of the case that ran, without defaults; the keys
     post-processing needs must be there (KeyError naming the file)."""
-    path = os.path.join(case, "caseParameters") if os.path.isdir(case) else case
+    if os.path.isdir(case):
+        # what the run used: every key resolved (granularpost.pipecase), else
+        # the case's file with its schema's defaults
+        resolved = os.path.join(case, "system", "parameters")
+        path = resolved if os.path.exists(resolved) else os.path.join(case, "caseParameters")
+    else:
+        path = case
     p = read_case_parameters(path, defaults=False)
     p["_source"] = path
     for k in PHYSICAL_KEYS:
@@ -138,7 +151,12 @@ class Geometry(object):
 
     def __init__(self, params, box=None):
         self.params = params
-        ax = str(params.get("pipeAxis", "y")).strip().lower()
+        # the pipe case's frame is x along the pipe (inclination sets
+        # gravity); runs made before it name their axis
+        if "inclination" in params:
+            ax = "x"
+        else:
+            ax = str(params.get("pipeAxis", "y")).strip().lower()
         if ax not in ("x", "y"):
             raise ValueError("pipeAxis must be x or y, got %r" % ax)
         self.axis_name = ax
@@ -148,7 +166,11 @@ class Geometry(object):
         self.W = float(_need(params, "pipeWidth", "pipe width"))
         self.d = float(_need(params, "d", "particle diameter"))
         self.rho_p = float(_need(params, "rhoP", "particle density"))
-        self.horizontal = self.axis == 0
+        if "inclination" in params:
+            # the regime classifier's rule set: horizontal up to 45 degrees
+            self.horizontal = float(params["inclination"]) <= 45.0
+        else:
+            self.horizontal = self.axis == 0
         self.axial_lo = 0.0
         self.lo = 0.0
         if box is not None:

@@ -209,11 +209,11 @@ def validate(params_path, schema_path):
 # --------------------------------------------------------------------------
 def conveying_capacity(p):
     """How many particles DEM/in.insert's lattice can place: points at
-    (k + 1/2) 1.1 d, across the pipe between the walls (d/2 clear of each)
-    and along it as far as the DEM box reaches (the transverse box edge in
-    the horizontal pipe, whose lattice rows run across)."""
+    (k + 1/2) 1.1 d, within d/2 of the walls and inside the DEM box; an
+    inletBlock fills the cross-section (columns across, rows along the
+    pipe), a bottomBed lies along the pipe (columns along, rows across)."""
     d, sp = p["d"], 1.1 * p["d"]
-    if str(p.get("pipeAxis", "y")) == "x":
+    if str(p.get("insertion", "bottomBed")) == "bottomBed":
         span_cols, span_rows = p["pipeLength"], p["pipeWidth"]
     else:
         span_cols, span_rows = p["pipeWidth"], p["pipeLength"]
@@ -297,6 +297,10 @@ def main(argv=None):
     f = sub.add_parser("fingerprint", help="the entries a fresh run depends on")
     f.add_argument("params")
     f.add_argument("--schema", required=True)
+    g = sub.add_parser("get", help="values (defaults filled in) of the given keys, one a line")
+    g.add_argument("params")
+    g.add_argument("--schema", required=True)
+    g.add_argument("keys", nargs="+")
     s = sub.add_parser("show", help="the declared keys as a table")
     s.add_argument("--schema", required=True)
     a = ap.parse_args(argv)
@@ -309,6 +313,13 @@ def main(argv=None):
                 print("%-16s %-5s %-8s %-14s %-10s %-7s %s" % (k.name, k.type, k.unit,
                                                               k.allowed, k.default, k.change,
                                                               k.meaning))
+            return 0
+        if a.cmd == "get":
+            values, errors = validate(a.params, a.schema)
+            if errors:
+                raise ValueError("\n".join(errors))
+            for k in a.keys:
+                print(values.get(k, ""))
             return 0
         if a.cmd == "fingerprint":
             print("\n".join(fingerprint(a.params, a.schema)))

@@ -30,10 +30,12 @@ import sys
 from . import parameters
 
 # the inputs whose edits change a run's physics or numerics
-RECORDED = ["constant/couplingProperties", "constant/transportProperties", "constant/g",
+# (files written from the parameters, such as 0/U and constant/g of a pipe
+# case, are covered by the parameters themselves)
+RECORDED = ["constant/couplingProperties", "constant/transportProperties",
             "system/fvSchemes", "system/fvSolution", "system/blockMeshDict",
             "system/controlDict", "system/decomposeParDict", "DEM/in.liggghts",
-            "DEM/in.insert", "0/U", "0/p", "0/voidfraction"]
+            "DEM/in.insert", "0/p", "0/voidfraction"]
 TRAILER = b"// ******"
 # entries that change what a run reports or when it stops, not its results:
 # they may change between segments (a guard limit raised to resume)

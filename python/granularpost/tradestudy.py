@@ -77,9 +77,16 @@ def contact_time(params):
     return math.pi * math.sqrt(0.5 * m / float(params["kn"]))
 
 
+def _axial_cells(params):
+    """The key of the cell count along the pipe: nCellsX in the pipe case's
+    frame (x along the pipe), nCellsY in runs made before it (axis y)."""
+    return "nCellsX" if "inclination" in params else "nCellsY"
+
+
 def courant_number(params, dt):
-    """Nominal fluid Courant number Ugas dt / dy (axial cell size)."""
-    return float(params["Ugas"]) * dt / (float(params["pipeLength"]) / float(params["nCellsY"]))
+    """Nominal fluid Courant number Ugas dt / dx_axial (axial cell size)."""
+    return float(params["Ugas"]) * dt / (float(params["pipeLength"])
+                                         / float(params[_axial_cells(params)]))
 
 
 def edits_for(setting, value, params, path="caseParameters"):
@@ -125,11 +132,11 @@ def edits_for(setting, value, params, path="caseParameters"):
         dtd = dtf / ndem
         note = "dtFluid %.4g s = %d x dt_DEM %.4g s" % (n * dtd, n, dtd)
         # at a fixed DEM step this is also the fluid Courant axis
-        if all(k in params for k in ("Ugas", "pipeLength", "nCellsY")):
+        if all(k in params for k in ("Ugas", "pipeLength", _axial_cells(params))):
             note += " (Co %.3g)" % courant_number(params, n * dtd)
         return {"nDem": n, "dtFluid": "%.10g" % (n * dtd), "note": note}
     if setting == "courant":
-        _need(params, ["Ugas", "pipeLength", "nCellsY"], setting, path)
+        _need(params, ["Ugas", "pipeLength", _axial_cells(params)], setting, path)
         dtd = dtf / ndem
         # dtFluid for Courant v, rounded to whole DEM steps
         n = max(1, int(round(v / courant_number(params, dtd))))
@@ -145,6 +152,9 @@ def edits_for(setting, value, params, path="caseParameters"):
                 abs(ny * h - float(params["pipeLength"])) > 1e-9:
             raise SettingError("setting 'cellSize': %s mm does not divide the pipe (%s x %s m)"
                                % (value, params["pipeWidth"], params["pipeLength"]))
+        if "inclination" in params:
+            # x along the pipe: nCellsX = L/h, nCellsY = W/h
+            return {"nCellsX": ny, "nCellsY": nx, "note": "%d x %d cells of %g mm" % (ny, nx, v)}
         return {"nCellsX": nx, "nCellsY": ny, "note": "%d x %d cells of %g mm" % (nx, ny, v)}
     raise SettingError(setting)  # pragma: no cover
 

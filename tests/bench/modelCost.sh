@@ -31,17 +31,17 @@ for v in $variants; do
     for r in $(seq "$rep"); do
         c="$work/$v.$r"
         gfCopyCase "$tpl" "$c" >/dev/null || exit 1
-        sed -i "s/^endTime .*/endTime $tend;/; s/^settleTime .*/settleTime 0.2;/; s/^writeInterval .*/writeInterval $tend;/" "$c/caseParameters"
+        gfSetParams "$c/caseParameters" endTime=$tend settleTime=0.2 writeInterval=$tend
         roll="0"; extra=""
         case $v in
         bare) echo "demPlugins no;" >>"$c/constant/couplingProperties" ;;
         rolling) roll="5.0e-5" ;;
-        elec) extra='fix elec all wall/electrostatic lambda 1 mode twowalls axis x lo 0 hi ${pipeWidth} g 9.81' ;;
+        elec) extra='fix elec all wall/electrostatic lambda 1 mode twowalls axis y lo 0 hi ${pipeWidth} g 9.81' ;;
         breakage) extra='fix brk all breakage/ghadiri v_chip 1000 v_frag 2000 file DEM/post/breakage_events.txt' ;;
         all) roll="5.0e-5"
-             extra='fix elec all wall/electrostatic lambda 1 mode twowalls axis x lo 0 hi ${pipeWidth} g 9.81\nfix brk all breakage/ghadiri v_chip 1000 v_frag 2000 file DEM/post/breakage_events.txt' ;;
+             extra='fix elec all wall/electrostatic lambda 1 mode twowalls axis y lo 0 hi ${pipeWidth} g 9.81\nfix brk all breakage/ghadiri v_chip 1000 v_frag 2000 file DEM/post/breakage_events.txt' ;;
         esac
-        sed -i "s/^rollingFriction .*/rollingFriction $roll;/" "$c/caseParameters"
+        gfSetParams "$c/caseParameters" rollingFriction=$roll
         [ -n "$extra" ] && sed -i "s|^fix             integr|$extra\nfix             integr|" "$c/DEM/in.liggghts"
         (cd "$c" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1)
         grep -q "^PASS" "$c/log.Allrun" || echo "modelCost: $v.$r did not pass its own check, see $c/log.Allrun"

@@ -10,7 +10,7 @@ np="${2:-1}"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"
 gfCopyCase tutorials/pneumaticConveying/verticalPipe "$work" || exit 1
 cd "$work" || exit 1
-sed -i "s/^endTime .*/endTime 1.0;/; s/^settleTime .*/settleTime 0.5;/" caseParameters
+gfSetParams caseParameters endTime=1.0 settleTime=0.5
 if [ "$np" -gt 1 ]; then
     echo "nProcs $np;" >>caseParameters
     cat >system/decomposeParDict <<EOD

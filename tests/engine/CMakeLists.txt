@@ -66,3 +66,9 @@ add_test(NAME tutorial_honestRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/honestRuns.sh ${GF_WORK}/tutorial_honestRuns)
 set_tests_properties(tutorial_honestRuns PROPERTIES LABELS tutorial TIMEOUT 900
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the inclined pipe with wall electrostatics from its few-line parameter set
+# on the family's pipe case: settles, 0.2 s of gas at Lambda 1, every
+# particle kept (the case's own check)
+gf_case_test(tutorial_inclinedPipe_short tutorial 900
+             ${GF_TUT}/pneumaticConveying/inclinedPipe
+             settleTime=0.05 endTime=0.2 writeInterval=0.1)

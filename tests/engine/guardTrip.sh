@@ -15,11 +15,11 @@ rm -rf "$work"; mkdir -p "$work"
 c="$work/guard"
 . "$GF_ROOT/etc/caseFunctions"
 gfCopyCase "$src" "$c" >/dev/null || exit 1
-sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.012;/; s/^writeInterval .*/writeInterval 0.004;/" "$c/caseParameters"
+gfSetParams "$c/caseParameters" settleTime=0.02 endTime=0.012 writeInterval=0.004
 # the limit is tuned to the study's settings (coupling step 1e-4 s, the
 # neighbourhood void fraction: Courant near 0.75 at 14 m/s; the divided
 # model's sharper porosity reaches 1.67 before the inlet step)
-sed -i "s/^dtFluid .*/dtFluid 1e-4;/; s/^nDem .*/nDem 20;/" "$c/caseParameters"
+gfSetParams "$c/caseParameters" dtFluid=1e-4 nDem=20
 sed -i "s/^voidFractionModel .*/voidFractionModel neighbourhood;/" "$c/constant/couplingProperties"
 printf 'rampStart 0.024;\nrampInterval 0.002;\nrampStep 16;\nrampTop 30;\n' >>"$c/caseParameters"
 echo 'guards { maxCourant 1.2; }' >>"$c/constant/couplingProperties"

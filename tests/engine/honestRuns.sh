@@ -22,7 +22,7 @@ work="$1"
 rm -rf "$work"; mkdir -p "$work"
 c="$work/vp"
 gfCopyCase "$GF_ROOT/tutorials/pneumaticConveying/verticalPipe" "$c" >/dev/null || exit 1
-sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.005;/; s/^writeInterval .*/writeInterval 0.0025;/" "$c/caseParameters"
+gfSetParams "$c/caseParameters" settleTime=0.02 endTime=0.005 writeInterval=0.0025
 export GF_RENDER=0
 fails=0
 check() {
@@ -35,7 +35,7 @@ rc() { [ "$(cat "$work/rc")" = "$1" ]; }
 snapshot() { (cd "$c" && find . -type f ! -name caseParameters ! -name couplingProperties ! -name '.Allrun*' -printf '%p %s %T@\n' | sort); }
 
 run
-check "first run passes" 'rc 0 && out "^PASS: verticalPipe"'
+check "first run passes" 'rc 0 && out "^PASS: vp"'
 check "the run record counts its steps" 'out "100 fluid steps computed in 1 segment"'
 
 run
@@ -43,17 +43,17 @@ check "a second Allrun: complete, nothing computed, re-checked" \
     'rc 0 && out "complete: the outputs reach endTime" && out "^PASS" && [ ! -e "$c/log.voidFractionPimpleFoam.1" ]'
 
 before=$(snapshot)
-sed -i 's/^Ugas .*/Ugas 19;/' "$c/caseParameters"
+gfSetParams "$c/caseParameters" Ugas=19
 run
 check "a changed parameter is refused and named" 'rc 2 && out "Ugas 14 -> 19" && out "Allrun -fresh" && out "^FAIL"'
 check "  ... and nothing earlier was touched" '[ "$(snapshot)" = "$before" ]'
-sed -i 's/^Ugas .*/Ugas 14;/' "$c/caseParameters"
+gfSetParams "$c/caseParameters" Ugas=14
 sed -i 's/^dragModel .*/dragModel           ErgunWenYu;/' "$c/constant/couplingProperties"
 run
 check "a changed dictionary is refused and the change shown" 'rc 2 && out "couplingProperties changed" && out "ErgunWenYu"'
 sed -i 's/^dragModel .*/dragModel           DiFelice;/' "$c/constant/couplingProperties"
 
-sed -i 's/^endTime .*/endTime 0.01;/' "$c/caseParameters"
+gfSetParams "$c/caseParameters" endTime=0.01
 # a kill while the last write was on its way: its pressure file cut short
 head -c 300 "$c/0.005/p" >"$c/p.cut" && mv "$c/p.cut" "$c/0.005/p"
 run
@@ -91,8 +91,7 @@ sed -i 's/^fix             integr/fix             bogus all no\/such\/style\nfix
 grep -q "no/such/style" "$c/DEM/in.liggghts" || echo "(could not edit the DEM input)"
 run -fresh
 check "LIGGGHTS' error line reaches the terminal" 'rc 1 && out "ERROR: .*[Ff]ix style" && out "^FAIL"'
-git -C "$GF_ROOT" show HEAD:tutorials/pneumaticConveying/verticalPipe/DEM/in.liggghts >"$c/DEM/in.liggghts" 2>/dev/null ||
-    cp "$GF_ROOT/tutorials/pneumaticConveying/verticalPipe/DEM/in.liggghts" "$c/DEM/in.liggghts"
+cp "$GF_ROOT/tutorials/pneumaticConveying/pipe/DEM/in.liggghts" "$c/DEM/in.liggghts"
 
 (cd "$c" && exec 9>>.Allrun.lock && flock 9 && sleep 20) &
 holder=$!
@@ -121,7 +120,7 @@ mnt="$work/disk"; mkdir -p "$mnt"
 # particle dumps, written evenly in time)
 if mount -t tmpfs -o size=$((full_kb * 85 / 100))k tmpfs "$mnt" 2>/dev/null; then
     gfCopyCase "$c" "$mnt/vp" >/dev/null
-    sed -i 's/^endTime .*/endTime 0.01;/' "$mnt/vp/caseParameters"
+    gfSetParams "$mnt/vp/caseParameters" endTime=0.01
     (cd "$mnt/vp" && ./Allrun) >"$work/out" 2>&1; echo $? >"$work/rc"
     check "a full disk is named" '! rc 0 && out "disk holding .* is full" && ! out "^PASS"'
     mount -o remount,size=60m "$mnt"

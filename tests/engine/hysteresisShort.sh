@@ -13,7 +13,7 @@ rm -rf "$work"; mkdir -p "$work"
 c="$work/hysteresis"
 . "$GF_ROOT/etc/caseFunctions"
 gfCopyCase "$GF_ROOT/tutorials/pneumaticConveying/verticalPipe" "$c" >/dev/null || exit 1
-sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.04;/; s/^writeInterval .*/writeInterval 0.01;/" "$c/caseParameters"
+gfSetParams "$c/caseParameters" settleTime=0.02 endTime=0.04 writeInterval=0.01
 printf 'rampStart 0.03;\nrampInterval 0.005;\nrampTop 15;\n' >>"$c/caseParameters"
 (cd "$c" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1)
 grep -q "^PASS" "$c/log.Allrun" || { tail -5 "$c/log.Allrun"; echo "FAIL: hysteresisShort (case)"; exit 1; }
@@ -33,8 +33,8 @@ for t, u in expect.items():
     txt = open(os.path.join(c, t, "U")).read()
     inlet = txt[txt.index("inlet"):]
     m = re.search(r"\n\s*value\s+uniform\s+\(([^)]*)\)", inlet)
-    uy = float(m.group(1).split()[1]) if m else float("nan")
-    check(abs(uy - u) < 1e-9, "inlet at fluid t = %s s: %g m/s (schedule %g)" % (t, uy, u))
+    ux = float(m.group(1).split()[0]) if m else float("nan")  # x along the pipe
+    check(abs(ux - u) < 1e-9, "inlet at fluid t = %s s: %g m/s (schedule %g)" % (t, ux, u))
 log = open(os.path.join(work, "log.plot")).read()
 rows = re.findall(r"^(up|down)\s+U = ([0-9.]+) m/s", log, re.M)
 got = [(p, float(u)) for p, u in rows]

@@ -11,19 +11,15 @@
 # phi, voidfraction) within 1e-10 of their largest magnitude.
 set -u
 work="$1"
-. "$GF_ROOT/etc/bashrc"
+. "$GF_ROOT/etc/caseFunctions"
 rel=tutorials/pneumaticConveying/verticalPipe
 rm -rf "$work"; mkdir -p "$work"
 prep() {
-    # only the tracked files: the source directory may hold earlier outputs
-    local f dst
-    git -C "$GF_ROOT" ls-files -z "$rel" | while IFS= read -r -d '' f; do
-        dst="$1/${f#"$rel"/}"
-        mkdir -p "$(dirname "$dst")"
-        cp "$GF_ROOT/$f" "$dst"
-    done
+    # only the source files (gfCopyCase: tracked files, on the family's
+    # template): the source directory may hold earlier outputs
+    gfCopyCase "$GF_ROOT/$rel" "$1" >/dev/null || exit 1
     [ -x "$1/Allrun" ] || { echo "FAIL: no tracked Allrun in $rel"; exit 1; }
-    sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime $2;/; s/^writeInterval .*/writeInterval 0.005;/" "$1/caseParameters"
+    gfSetParams "$1/caseParameters" settleTime=0.02 endTime=$2 writeInterval=0.005
     # the tutorial's dump has 6 digits: one at every write with all 17
     cat >>"$1/DEM/in.liggghts" <<'EOF'
 variable        exactEvery equal round(${writeInterval}/${dtDem})
@@ -35,7 +31,7 @@ prep "$work/A" 0.01
 prep "$work/B" 0.005
 (cd "$work/A" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run A"; exit 1; }
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first segment"; exit 1; }
-sed -i "s/^endTime .*/endTime 0.01;/" "$work/B/caseParameters"
+gfSetParams "$work/B/caseParameters" endTime=0.01
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run B restart"; exit 1; }
 "$GF_PYTHON" - "$work" <<'PY'
 import glob, os, re, sys
@@ -57,8 +53,7 @@ def last_dump(case):
 A, B = os.path.join(w, "A"), os.path.join(w, "B")
 sa, box, ra = last_dump(A)
 sb, _, rb = last_dump(B)
-p = foamio.read_params(os.path.join(A, "caseParameters"))
-axis = "xyz".index(p.get("pipeAxis", "y"))
+axis = 0  # the pipe case's frame: x along the pipe
 size = max(hi - lo for lo, hi in box)
 L = box[axis][1] - box[axis][0]
 dx = dv = 0.0

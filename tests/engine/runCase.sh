@@ -15,12 +15,9 @@ gfCopyCase "$case" "$work" || exit 1
 if [ -d "$(dirname "$case")/common" ]; then
     gfCopyCase "$(dirname "$case")/common" "$top/common" || exit 1
 fi
-for kv in "$@"; do
-    k="${kv%%=*}"; v="${kv#*=}"
-    grep -q "^$k[[:space:]]" "$work/caseParameters" ||
-        { echo "runCase: no key $k in $work/caseParameters"; exit 2; }
-    sed -i "s|^$k[[:space:]].*|$k $v;|" "$work/caseParameters"
-done
+# (a key the case does not list is appended; the case's schema refuses an
+# unknown one before anything runs)
+[ $# = 0 ] || gfSetParams "$work/caseParameters" "$@"
 out="$work/log.Allrun"
 (cd "$work" && ./Allrun) 2>&1 | tee "$out"
 grep -q "^PASS" "$out"

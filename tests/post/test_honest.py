@@ -114,7 +114,8 @@ class TestParameters(_util.TmpDirCase):
         self.assertIn("unknown keyword", e)
 
     def test_duplicated_key(self):
-        self.one_error("restitution", "twice", "'0.9'", "'0.3'", append="restitution 0.3;\n")
+        self.one_error("restitution", "twice", "'0.9'", "'0.3'",
+                       append="restitution 0.9;\nrestitution 0.3;\n")
 
     def test_non_numeric(self):
         self.one_error("Ugas", "fast", "not a number", edits={"Ugas": "fast"})
@@ -128,7 +129,8 @@ class TestParameters(_util.TmpDirCase):
 
     def test_integer_and_word(self):
         self.one_error("nDem", "2.5", "not an integer", edits={"nDem": "2.5"})
-        self.one_error("pipeAxis", "z", "x, y", edits={"pipeAxis": "z"})
+        self.one_error("insertion", "heap", "bottomBed, inletBlock", edits={"insertion": "heap"})
+        self.one_error("inclination", "120", "out of range", edits={"inclination": "120"})
 
     def test_too_many_particles(self):
         # the insertion lattice holds 13 x 325 in the vertical pipe: 4225
@@ -157,12 +159,12 @@ class TestParameters(_util.TmpDirCase):
         path = os.path.join(self.tmp, "caseParameters")
         shutil.copyfile(os.path.join(VERTICAL, "caseParameters"), path)
         with open(path, "a") as fh:
-            fh.write("kn 1e4;\n")
+            fh.write("Ugas 15;\n")
         env = dict(os.environ)
         r = subprocess.run([_util.PY, "-m", "granularpost.parameters", "check", path,
                             "--schema", SCHEMA], capture_output=True, text=True, env=env)
         self.assertEqual(r.returncode, 2)
-        self.assertIn("keyword kn given twice", r.stderr)
+        self.assertIn("keyword Ugas given twice", r.stderr)
 
 
 def write_time(case, name, fields=("U", "p", "voidfraction", "phi"), cut=None, restart=True):

@@ -94,9 +94,9 @@ GROUPS = {
     ],
     "lambda10": [
         # wall electrostatics at Lambda = 10 (SPEC eq. 12), both pipe walls
-        ("L10", PIPE, dict(Ugas=14, settleTime=0.05, endTime=0.02, writeInterval=0.01),
-         {"pipe": True, "dem_extra": "fix elec all wall/electrostatic lambda 10 mode twowalls "
-                                     "axis x lo 0 hi ${pipeWidth} g 9.81"}),
+        ("L10", PIPE, dict(Ugas=14, settleTime=0.05, endTime=0.02, writeInterval=0.01,
+                           wallLambda=10, wallLambdaMode="twowalls"),
+         {"pipe": True}),
     ],
     "refuse": [
         # t_c/2: beyond the suite's limit t_c/3 -> refused before any step

@@ -1,8 +1,8 @@
 """Self-check of a conveying run: the recorded solver segments computed
 every fluid step from 0 to endTime (a run that advanced zero steps, or
 fewer than asked for, cannot pass); the last particle dump keeps every
-particle, holds no NaN/Inf, and (with gas on) the solids move with the gas:
-mean axial velocity positive; and the void fraction the fluid sees holds
+particle, holds no NaN/Inf, and in a vertical pipe the solids move with the
+gas (mean axial velocity positive); and the void fraction the fluid sees holds
 the particles' volume: sum of (1 - eps) V over the cells of the latest
 written time equals the summed volume of the last dump's spheres to 1e-6
 (the fields are written with 10 digits). Where cells sit at the
@@ -49,13 +49,14 @@ def solid_volume_balance(case, par, v_particles):
 
 
 def main(case):
-    par = foamio.read_params(os.path.join(case, "caseParameters"))
+    # every parameter of the run, defaults filled in (granularpost.pipecase)
+    par = foamio.read_params(os.path.join(case, "system", "parameters"))
     covered, msg = runrecord.coverage(case, par["endTime"], par["dtFluid"])
     print("checkConveying: run record: %s" % msg)
     if not covered:
         return 1
     n_expect = int(par["nParticles"])
-    axis = 1 if par.get("pipeAxis", "y") == "y" else 0
+    axis = 0  # the pipe case's frame: x along the pipe
     f = last_dump(case)
     if f is None:
         print("checkConveying: no particle dump")
@@ -86,7 +87,12 @@ def main(case):
             note = ""
         print(f"checkConveying: solid volume seen by the fluid vs particles {gap:+.1e} "
               f"(target |gap| < 1e-6){note}")
-    return 0 if (len(rows) == n_expect and bad == 0 and va > 0 and ok_cons) else 1
+    # a vertical pipe must carry its solids up; inclined and horizontal ones
+    # may hold them back or reverse them (wall electrostatics, SPEC 7 C)
+    carried = va > 0 or float(par["inclination"]) <= 45
+    if not carried:
+        print("checkConveying: the solids are not carried up the vertical pipe")
+    return 0 if (len(rows) == n_expect and bad == 0 and carried and ok_cons) else 1
 
 
 if __name__ == "__main__":

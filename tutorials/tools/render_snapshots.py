@@ -24,7 +24,10 @@ from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTra
 
 def read_params(case):
     p = {}
-    f = os.path.join(case, "caseParameters")
+    # every parameter of the run (the pipe case writes system/parameters)
+    f = os.path.join(case, "system", "parameters")
+    if not os.path.exists(f):
+        f = os.path.join(case, "caseParameters")
     if os.path.exists(f):
         txt = re.sub(r"//[^\n]*", "", open(f).read())
         for k, v in re.findall(r"^\s*(\w+)\s+([^;{}]+);", txt, flags=re.M):
@@ -67,7 +70,8 @@ def main(argv):
     a = ap.parse_args(argv)
     case = os.path.abspath(a.case)
     params = read_params(case)
-    axis = a.axis or params.get("pipeAxis", "y").strip()
+    # the pipe case lies along x whatever its inclination
+    axis = a.axis or ("x" if "inclination" in params else params.get("pipeAxis", "y").strip())
     comp = {"x": 0, "y": 1}[axis]
     out = a.out or os.path.join(case, "results", "snapshots")
     os.makedirs(out, exist_ok=True)

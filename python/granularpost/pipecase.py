@@ -1,0 +1,185 @@
+"""The conveying family's one parametrised pipe case.
+
+A conveying tutorial is a thin parameter set (its ``caseParameters``) on the
+shared pipe template ``tutorials/pneumaticConveying/pipe`` (mesh, dictionaries,
+DEM input). The pipe lies along x in its own frame (gas inlet at x = 0), the
+bottom wall at y = 0, z one diameter thick; ``inclination`` (degrees above
+the horizontal: 0 horizontal, 45 inclined, 90 vertical) sets gravity in that
+frame, g (-sin a, -cos a, 0), and so the scene's orientation.
+
+``prepare`` writes, from the validated parameters, every file the run reads
+that depends on them (nothing else writes gravity or damping):
+
+* ``system/parameters``: every key with its default filled in (the OpenFOAM
+  dictionaries include it), plus pAverageStart
+* ``constant/g`` and ``DEM/in.scene`` (gravity, the insertion mode, wall
+  electrostatics): the one place gravity is written for both solvers
+* ``DEM/in.params`` (the parameters as LIGGGHTS variables) and
+  ``DEM/in.damping`` (restitution -> damping per contact pair, SPEC section 1:
+  m_eff = m/2 particle-particle, m particle-wall)
+* ``0/U`` with plain values (the inlet: fixed, or the rampStart schedule), so
+  ParaView's reader needs no expansion
+
+    python3 -m granularpost.pipecase CASE
+"""
+
+import math
+import os
+import sys
+
+from . import parameters, restitution
+from .profiles import step_schedule
+
+G = 9.81
+FAMILY = os.path.join("tutorials", "pneumaticConveying")
+
+
+def schema_path(root=None):
+    root = root or os.environ.get("GF_ROOT") or os.path.abspath(
+        os.path.join(os.path.dirname(__file__), "..", ".."))
+    return os.path.join(root, FAMILY, "caseParameters.schema")
+
+
+def gravity(p):
+    """Gravity in the pipe frame for inclination p['inclination'] (deg)."""
+    a = math.radians(float(p["inclination"]))
+    g = float(p.get("gravity", G))
+    gx, gy = -g * math.sin(a), -g * math.cos(a)
+    # exact zeros where the angle is 0 or 90 degrees
+    return tuple(0.0 if abs(c) < 1e-12 * g else c for c in (gx, gy, 0.0))
+
+
+def orientation(p):
+    """'vertical' above 45 degrees, else 'horizontal' (the regime
+    classifier's rule sets)."""
+    return "vertical" if float(p["inclination"]) > 45.0 else "horizontal"
+
+
+def inlet_schedule(p):
+    """(time, U) corners of the inlet table on the fluid's clock, or None
+    for a fixed inlet. rampStart counts from the DEM's start (settling
+    included); steps take 1e-6 s."""
+    if "rampStart" not in p:
+        return None
+    u0, shift = float(p["Ugas"]), float(p["settleTime"])
+    _, plateaus = step_schedule(u0, float(p.get("rampTop", 18.0)), float(p.get("rampStep", 0.5)),
+                                float(p.get("rampInterval", 1.0)), float(p["rampStart"]))
+    pts = [(0.0, u0)]
+    for (a, _, u, _), (_, _, uprev, _) in zip(plateaus[1:], plateaus[:-1]):
+        pts.append((a - shift - 1e-6, uprev))
+        pts.append((a - shift, u))
+    return pts
+
+
+def _fmt(v):
+    return ("%.17g" % v) if isinstance(v, float) else str(v)
+
+
+def _write(path, text):
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as fh:
+        fh.write(text)
+    os.replace(tmp, path)
+
+
+def u_field(p):
+    vec = lambda u: "(%.10g 0 0)" % u  # noqa: E731 (along the pipe, x)
+    sched = inlet_schedule(p)
+    if sched is None:
+        inlet = "inlet { type fixedValue; value uniform %s; }" % vec(float(p["Ugas"]))
+    else:
+        rows = "\n".join("            (%.10g %s)" % (t, vec(u)) for t, u in sched)
+        inlet = ("inlet\n    {\n        type uniformFixedValue;\n        uniformValue table\n"
+                 "        (\n%s\n        );\n        value uniform %s;\n    }"
+                 % (rows, vec(float(p["Ugas"]))))
+    return ("FoamFile { version 2.0; format ascii; class volVectorField; object U; }\n"
+            "// written by granularpost.pipecase from caseParameters (Ugas%s)\n"
+            "dimensions [0 1 -1 0 0 0 0];\n"
+            "internalField uniform %s;\n"
+            "boundaryField\n{\n"
+            "    walls { type noSlip; }\n"
+            "    %s\n"
+            "    outlet { type pressureInletOutletVelocity; value uniform (0 0 0); }\n"
+            "    frontAndBack { type empty; }\n}\n"
+            % (", rampStart schedule" if sched else "", vec(float(p["Ugas"])), inlet))
+
+
+def electrostatics(p):
+    """The wall/electrostatic fix line (SPEC eq. 12), or '' when Lambda is 0:
+    'constant' pulls every particle toward the bottom wall (inclined and
+    horizontal pipes), 'twowalls' toward the nearer wall (vertical)."""
+    lam = float(p.get("wallLambda", 0.0))
+    if lam <= 0:
+        return ""
+    mode = p.get("wallLambdaMode", "constant")
+    if mode == "constant":
+        geo = "direction 0 -1 0"
+    else:
+        dref = float(p.get("wallDref", float(p["pipeWidth"]) / 4))
+        geo = "axis y lo 0 hi %s dref %s" % (_fmt(float(p["pipeWidth"])), _fmt(dref))
+    return ("fix             elec all wall/electrostatic lambda %s mode %s %s g %s\n"
+            % (_fmt(lam), mode, geo, _fmt(float(p.get("gravity", G)))))
+
+
+def prepare(case, values=None, schema=None):
+    """Write the parameter-dependent files of a pipe case; returns values."""
+    schema = schema or schema_path()
+    if values is None:
+        values, errors = parameters.validate(os.path.join(case, "caseParameters"), schema)
+        if errors:
+            raise ValueError("\n".join(errors))
+    p = dict(values)
+    pav = p.get("pAverageFrom", 0.4 * float(p["endTime"]))
+    res = ["FoamFile { version 2.0; format ascii; class dictionary; object parameters; }",
+           "// every parameter of this run, defaults filled in (written from caseParameters",
+           "// and the family's caseParameters.schema by granularpost.pipecase)"]
+    res += ["%-16s %s;" % (k, _fmt(v)) for k, v in sorted(p.items())]
+    res.append("%-16s %s;" % ("pAverageStart", _fmt(float(pav))))
+    _write(os.path.join(case, "system", "parameters"), "\n".join(res) + "\n")
+    gx, gy, gz = gravity(p)
+    _write(os.path.join(case, "constant", "g"),
+           "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; "
+           "object g; }\n// inclination %s deg (granularpost.pipecase)\n"
+           "dimensions [0 1 -2 0 0 0 0];\nvalue (%.17g %.17g %.17g);\n"
+           % (_fmt(p["inclination"]), gx, gy, gz))
+    params = ["# generated from caseParameters by granularpost.pipecase; do not edit"]
+    for k, v in sorted(p.items()):
+        if isinstance(v, (int, float)):
+            params.append("variable %s equal %s" % (k, _fmt(v)))
+        else:
+            params.append("variable %s string %s" % (k, v))
+    _write(os.path.join(case, "DEM", "in.params"), "\n".join(params) + "\n")
+    d, rho, k, e = float(p["d"]), float(p["rhoP"]), float(p["kn"]), float(p["restitution"])
+    m = restitution.sphere_mass(d, rho)
+    eta = {pair: restitution.eta_from_e(e, restitution.effective_mass(m, pair), k)
+           for pair in ("particle", "wall")}
+    _write(os.path.join(case, "DEM", "in.damping"),
+           "# restitution %s -> damping per contact pair (granularpost.restitution)\n"
+           "variable etaPP equal %.17g\nvariable etaPW equal %.17g\n"
+           % (_fmt(e), eta["particle"], eta["wall"]))
+    gmag = math.sqrt(gx * gx + gy * gy)
+    gline = ("fix             grav all gravity %.17g vector %.17g %.17g 0\n"
+             % (gmag, gx / gmag, gy / gmag)) if gmag > 0 else ""
+    _write(os.path.join(case, "DEM", "in.scene"),
+           "# gravity, insertion and wall electrostatics of this run (granularpost.pipecase)\n"
+           + gline
+           + "variable insertBed equal %d\n" % (1 if p["insertion"] == "bottomBed" else 0)
+           + electrostatics(p))
+    _write(os.path.join(case, "0", "U"), u_field(p))
+    return p
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    case = argv[0] if argv else "."
+    try:
+        prepare(case)
+    except (OSError, ValueError, KeyError) as e:
+        sys.stderr.write("%s\n" % e)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
