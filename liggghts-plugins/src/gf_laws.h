@@ -19,11 +19,12 @@ inline double wallForceMagnitude(double lambda, double mass, double g) {
   return lambda * mass * g;
 }
 
-// Issue 3 two-wall / cylinder law: each wall pulls like a line charge (~1/d),
-// so the net pull toward the NEARER wall is Lambda m g d_ref (1/d1 - 1/d2),
-// d1 the near and d2 the far distance. Distances are clipped at the particle
-// radius because a centre cannot come closer to a wall than that and the 1/d
-// singularity would otherwise blow up on overlap.
+// Two-wall / cylinder law (the vertical pipe of doc/physics.md section 5):
+// each wall pulls like a line charge (~1/d), so the net pull toward the
+// NEARER wall is Lambda m g d_ref (1/d1 - 1/d2), d1 the near and d2 the far
+// distance. Distances are clipped at the particle radius because a centre
+// cannot come closer to a wall than that and the 1/d singularity would
+// otherwise blow up on overlap.
 inline double lineChargeNet(double lambda, double mass, double g, double dref,
                             double dNear, double dFar, double radius) {
   const double d1 = std::max(dNear, radius);
@@ -55,10 +56,11 @@ inline double coulombForce(double q1, double q2, double r) {
   return kCoulomb * q1 * q2 / (r * r);
 }
 
-// Issue 3 rolling friction: torque magnitude mu_r |f_cn| with mu_r a length,
-// clamped so that the torque alone cannot drive the relative rolling rate
-// |w_r| through zero within one step dt (I_eff the inertia that the relative
-// rate sees: I for a wall contact, I_i I_j/(I_i + I_j) for two particles).
+// Rolling friction (doc/physics.md section 1): torque magnitude mu_r |f_cn|
+// with mu_r a length, clamped so that the torque alone cannot drive the
+// relative rolling rate |w_r| through zero within one step dt (I_eff the
+// inertia that the relative rate sees: I for a wall contact,
+// I_i I_j/(I_i + I_j) for two particles).
 inline double rollingTorque(double muR, double fcn, double wRel, double iEff,
                             double dt) {
   const double t = muR * std::fabs(fcn);

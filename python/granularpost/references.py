@@ -2,7 +2,7 @@
 
 Written apart from the C++ models on purpose: a test that re-used the
 solver's own code could not catch an error in it. Equations are those of
-SPEC.md section 3 (Di Felice), Ergun (1952) and Richardson-Zaki (1954).
+doc/physics.md section 3 (Di Felice), Ergun (1952) and Richardson-Zaki (1954).
 """
 import math
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Restitution coefficient e <-> normal damping eta for the linear
-spring-dashpot contact (SPEC.md section 1), stdlib only.
+spring-dashpot contact (doc/physics.md section 1), stdlib only.
 
 Contact model (LIGGGHTS ``pair_style gran model hooke/stiffness ...
 absolute_damping on``, /usr/include/liggghts/normal_model_hooke_stiffness.h):

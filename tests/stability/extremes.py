@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Stability at the extremes (issue: speed/accuracy trade, section 3).
+"""Stability at the extremes (part of the speed/accuracy trade study).
 
 Each group runs short coupled cases at one extreme of a numerical or
 physical setting and asserts, for every case:

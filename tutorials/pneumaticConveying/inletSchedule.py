@@ -2,7 +2,7 @@
 (the body of 0/U's inlet entry, included from constant/inletVelocity).
 
 Without rampStart in caseParameters: a fixed inlet velocity Ugas.
-With rampStart (the hysteresis run of the issue): Ugas until rampStart,
+With rampStart (the hysteresis run, doc/physics.md 7 A): Ugas until rampStart,
 then +rampStep every rampInterval up to rampTop, then -rampStep every
 rampInterval back to Ugas, held to the end. rampStart is on the time axis
 of the post-processing tools (time since the DEM started, settling

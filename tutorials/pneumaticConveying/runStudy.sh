@@ -48,7 +48,7 @@ for s in $stages; do
         sweep vertical $V --run-dir "$runs/vertical" --set nParticles=500,1000,1500,2000 \
             --set Ugas=14,19,24 --set endTime=10 ;;
     hysteresis)
-        # 3 s at 14 m/s to steady flow, then the steps of the issue
+        # 3 s at 14 m/s to steady flow, then the steps of doc/physics.md 7 A
         sweep hysteresis $V --run-dir "$runs/hysteresis" $B --set rampStart=3.5 --set endTime=20 ;;
     friction)
         sweep friction $V --run-dir "$runs/friction" $B --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;

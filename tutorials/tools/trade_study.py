@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Speed/accuracy trade study of one numerical setting (issue: measure the
-speed/accuracy trade). Runs the template case once per value (through the
-sweep runner: resumable, -j cases at once), then measures each run's cost
-(CPU s of the coupled loop) and its errors against the reference run (the
-finest value, or --reference), and writes into the run directory:
+"""Speed/accuracy trade study of one numerical setting (results and
+choices: tutorials/tradeStudy/README.md). Runs the template case once per
+value (through the sweep runner: resumable, -j cases at once), then
+measures each run's cost (CPU s of the coupled loop) and its errors against
+the reference run (the finest value, or --reference), and writes into the
+run directory:
 
   trade_<setting>.csv   value, what it means for the numerics, cost, errors
   trade_<setting>.md    the same as a table, Pareto front and the cheapest

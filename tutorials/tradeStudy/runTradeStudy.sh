@@ -1,6 +1,6 @@
 #!/bin/bash
-# The speed/accuracy study (issue: measure the speed/accuracy trade,
-# sections 1-2): every numerical setting of tutorials/tools/trade_study.py
+# The speed/accuracy study (results and choices:
+# tutorials/tradeStudy/README.md): every numerical setting of tutorials/tools/trade_study.py
 # on the vertical conveying scene (SPEC 7 A, alpha 0.16, 14 m/s, 5 s of gas
 # flow after the 0.5 s settling), and the coupling interval and void
 # fraction on the settling sphere and the fluidized bed. Each stage writes
