@@ -19,6 +19,47 @@
 #include <cstring>
 #include <stdexcept>
 
+namespace {
+
+// While quiet, LIGGGHTS's screen is this filter: it passes the lines of
+// LIGGGHTS's Error class (which then may exit at once) and drops the rest
+struct screenFilter {
+  FILE *out;
+  std::string line;
+};
+
+bool passes(const std::string &line) {
+  return line.compare(0, 5, "ERROR") == 0 || line.compare(0, 7, "WARNING") == 0;
+}
+
+void forward(const screenFilter &f) {
+  if (passes(f.line)) {
+    std::fputs(f.line.c_str(), f.out);
+    std::fflush(f.out);
+  }
+}
+
+ssize_t filterWrite(void *cookie, const char *buf, size_t n) {
+  screenFilter &f = *static_cast<screenFilter *>(cookie);
+  for (size_t i = 0; i < n; ++i) {
+    f.line += buf[i];
+    if (buf[i] == '\n') {
+      forward(f);
+      f.line.clear();
+    }
+  }
+  return static_cast<ssize_t>(n);
+}
+
+int filterClose(void *cookie) {
+  screenFilter *f = static_cast<screenFilter *>(cookie);
+  forward(*f);
+  delete f;
+  return 0;
+}
+
+} // namespace
+
 namespace gfCoupling {
 
 demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args,
@@ -49,6 +90,10 @@ demEngine::demEngine(MPI_Comm comm, const std::vector<std::string> &args,
 }
 
 demEngine::~demEngine() {
+  // LIGGGHTS closes its screen unless it is stdout
+  quiet(false);
+  if (filter_)
+    std::fclose(filter_);
   delete lmp_;
   int fin = 0;
   MPI_Finalized(&fin);
@@ -225,6 +270,28 @@ void demEngine::momentum(double p[3]) const {
     for (int k = 0; k < 3; ++k)
       loc[k] += rmass()[i] * v()[i][k];
   MPI_Allreduce(loc, p, 3, MPI_DOUBLE, MPI_SUM, lmp_->world);
+}
+
+void demEngine::quiet(bool on) {
+  if (on == (screen_ != nullptr) || (on && !lmp_->screen))
+    return;
+  if (on && !filter_) {
+    screenFilter *f = new screenFilter{lmp_->screen, std::string()};
+    cookie_io_functions_t io = {nullptr, filterWrite, nullptr, filterClose};
+    filter_ = fopencookie(f, "w", io);
+    if (!filter_) {
+      delete f;
+      return;
+    }
+  }
+  if (on) {
+    screen_ = lmp_->screen;
+    lmp_->screen = filter_;
+  } else {
+    std::fflush(filter_);
+    lmp_->screen = screen_;
+    screen_ = nullptr;
+  }
 }
 
 } // namespace gfCoupling

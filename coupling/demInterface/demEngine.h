@@ -4,6 +4,7 @@
 #ifndef GF_DEM_ENGINE_H
 #define GF_DEM_ENGINE_H
 
+#include <cstdio>
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -77,12 +78,20 @@ public:
 
   LAMMPS_NS::LAMMPS *lammps() { return lmp_; }
 
+  // quiet: the screen gets only LIGGGHTS's ERROR and WARNING lines until
+  // quiet(false). Every coupling step's run prints a thermo header, two
+  // thermo lines and its loop time, 5 of the 14 MB per simulated second of
+  // the vertical pipe's solver log; the log file keeps everything.
+  void quiet(bool on);
+
 private:
   LAMMPS_NS::LAMMPS *lmp_;
   LAMMPS_NS::FixCoupleGranular *fix_;
   bool ranOnce_;
   bool ownsMpi_;
   MPI_Comm comm_;
+  FILE *screen_ = nullptr; // LIGGGHTS's own screen while quiet
+  FILE *filter_ = nullptr;
 };
 
 } // namespace gfCoupling

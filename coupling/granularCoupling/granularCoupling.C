@@ -975,3 +975,9 @@ void Foam::granular::granularCoupling::report() const
         << "), largest fluid Courant number " << courantSeen_ << " (limit "
         << maxCourant_ << ")" << endl;
 }
+
+
+void Foam::granular::granularCoupling::printDEM(const bool on)
+{
+    dem_->quiet(!on);
+}

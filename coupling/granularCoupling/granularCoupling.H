@@ -194,6 +194,10 @@ public:
     //- Print the stage timing split
     void report() const;
 
+    //- The DEM's screen output (each run's thermo lines and loop time) on
+    //  or off from now on; its warnings and errors are always printed
+    void printDEM(const bool on);
+
     const volScalarField& Ksl() const { return Ksl_; }
     const volVectorField& fExpl() const { return fExpl_; }
     label demStepsPerFluidStep() const { return demStepsPerFluidStep_; }

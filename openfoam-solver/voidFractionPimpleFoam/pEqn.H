@@ -43,6 +43,15 @@ while (pimple.correctNonOrthogonal())
     volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
     sumLocalContErr = runTime.deltaTValue()*
         mag(contErr)().weightedAverage(mesh.V()).value();
+    const scalar globalContErr = runTime.deltaTValue()*
+        contErr.weightedAverage(mesh.V()).value();
+    cumulativeContErr += globalContErr;
+    if (stepLog.full())
+    {
+        Info<< "time step continuity errors : sum local = " << sumLocalContErr
+            << ", global = " << globalContErr
+            << ", cumulative = " << cumulativeContErr << endl;
+    }
 }
 
 // The Gauss gradient sums to zero over a closed or periodic mesh, so this

@@ -13,6 +13,7 @@ Description
 #include "pimpleControl.H"
 #include "granularCoupling.H"
 #include "clockTime.H"
+#include "solverLog.H"
 
 int main(int argc, char *argv[])
 {
@@ -43,15 +44,19 @@ int main(int argc, char *argv[])
     p.oldTime();
     phi.oldTime();
     scalar sumLocalContErr = 0;
+    scalar cumulativeContErr = 0;       // of this run segment
     const scalar tStart = runTime.value();
     const scalar tEnd = runTime.endTime().value();
     clockTime wall;
     scalar nextReport = 0;
 
+    solverLog stepLog(runTime);
+
     Info<< "\nStarting time loop\n" << endl;
 
-    while (runTime.loop())
+    while (stepLog.loop(runTime))
     {
+        coupling.printDEM(stepLog.full());
         coupling.update(U);
         voidfraction.correctBoundaryConditions();
 
@@ -61,7 +66,7 @@ int main(int argc, char *argv[])
         // Outer correctors re-evaluate the lagged H(U) so that the fluid's
         // momentum budget closes to the solver tolerance when asked to;
         // nOuterCorrectors 1 is PISO.
-        while (pimple.loop())
+        while (stepLog.loop(pimple))
         {
             #include "UEqn.H"
 
@@ -72,6 +77,10 @@ int main(int argc, char *argv[])
         }
         coupling.endFluid();
         coupling.checkFluid(U, p, phi);
+        if (stepLog.full())
+        {
+            #include "interstitialCourantNo.H"
+        }
 
         coupling.evolve(U, p);
 
@@ -80,6 +89,7 @@ int main(int argc, char *argv[])
             coupling.write();
         }
         runTime.write();
+        stepLog.end();
 
         // Progress: simulated time, percent and ETA
         const scalar elapsed = wall.elapsedTime();
