@@ -44,6 +44,11 @@ set_tests_properties(tutorial_restartRoundTrip PROPERTIES LABELS tutorial TIMEOU
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 set_tests_properties(stability_guardTrip PROPERTIES LABELS stability TIMEOUT 900
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the solver log's OpenFOAM conventions (foamLog), size and solverInfo
+add_test(NAME tutorial_solverLog
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solverLog.sh ${GF_WORK}/tutorial_solverLog)
+set_tests_properties(tutorial_solverLog PROPERTIES LABELS tutorial TIMEOUT 600
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 # the fluidized-bed and parallel cases use both cores themselves
 set_tests_properties(validation_fluidizedBed validation_parallelConsistency
                      PROPERTIES RUN_SERIAL TRUE)
