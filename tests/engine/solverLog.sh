@@ -9,15 +9,14 @@
 # logEveryStep yes every step prints its block.
 set -u
 work="$1"
-. "$GF_ROOT/etc/bashrc"
+. "$GF_ROOT/etc/caseFunctions"
 src="$GF_ROOT/tutorials/pneumaticConveying/verticalPipe"
 rm -rf "$work"; mkdir -p "$work"
 for c in default every; do
-    cp -r "$src" "$work/$c"
-    (cd "$work/$c" && ./Allclean)
-    sed -i "s/^settleTime .*/settleTime 0.02;/; s/^endTime .*/endTime 0.02;/; s/^writeInterval .*/writeInterval 0.01;/" "$work/$c/caseParameters"
+    gfCopyCase "$src" "$work/$c" >/dev/null || exit 1
+    gfSetParams "$work/$c/caseParameters" settleTime=0.02 endTime=0.02 writeInterval=0.01
 done
-sed -i "s/^endTime .*/endTime 0.005;/; s/^writeInterval .*/writeInterval 0.005;/" "$work/every/caseParameters"
+gfSetParams "$work/every/caseParameters" endTime=0.005 writeInterval=0.005
 sed -i 's/^logEveryStep .*/logEveryStep yes;/' "$work/every/system/controlDict"
 for c in default every; do
     (cd "$work/$c" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) ||
