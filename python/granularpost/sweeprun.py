@@ -36,7 +36,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from . import casecopy, caseio
+from . import casecopy, caseio, metrics
 
 STATUS_FILE = "sweep_status.csv"
 SUITE_ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -382,6 +382,14 @@ def collect(rundir, out_csv=None, post=True, log=print):
                            tSteady=ss.get("t_steady"), regime=s.get("regime", ""),
                            steadyOk=ss.get("ok"), seBatches=ss.get("n_batches"),
                            tauInt=ss.get("tau_int"))
+                # every figure of the run's metrics.json, whatever its scene
+                try:
+                    _, m = metrics.read(case)
+                    for name, e in m.items():
+                        if not isinstance(e.get("value"), (list, dict)):
+                            rec.setdefault("m_" + name, e.get("value"))
+                except FileNotFoundError:
+                    pass
             except Exception as e:  # noqa: BLE001
                 log("collect: post-processing %s failed: %s" % (r["case"], e))
                 rec["regime"] = "unknown"
