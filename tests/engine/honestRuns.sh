@@ -14,6 +14,7 @@
 #  - a second Allrun in the same case is stopped by the lock
 #  - -help prints usage and runs nothing; a bad option is named
 #  - a case copied out of the tree finds the suite (or says how)
+#  - a non-root user runs a case it owns
 #  - a full disk is named; after freeing space the run resumes to PASS
 set -u
 work="$1"
@@ -113,6 +114,17 @@ echo "$GF_ROOT" >"$home/.config/granular-suite/root"
 check "a copied case finds the suite without GF_ROOT" 'out "Common options"'
 (cd "$c" && env -u GF_ROOT HOME="$work/nohome" XDG_CONFIG_HOME= ./Allrun) >"$work/out" 2>&1
 check "  ... or says how to" 'out "cannot find the suite: run its Allwmake, or source"'
+
+# another user (no source tree of OpenFOAM of their own, no write access to
+# the suite): runs a copy of the case it owns
+if [ "$(id -u)" = 0 ] && id nobody >/dev/null 2>&1; then
+    u="$work/user"; gfCopyCase "$c" "$u" >/dev/null; chown -R nobody "$u"
+    runuser -u nobody -- env GF_ROOT="$GF_ROOT" HOME=/nonexistent GF_RENDER=0 bash -c "cd '$u' && ./Allrun" >"$work/out" 2>&1
+    echo $? >"$work/rc"
+    check "a non-root user runs a case of its own" 'rc 0 && out "^PASS"'
+else
+    echo "skip a non-root user: not running as root"
+fi
 
 # a full disk: the case on a small tmpfs
 mnt="$work/disk"; mkdir -p "$mnt"
