@@ -74,8 +74,12 @@ def copy_case(src, dst):
 
     def ignore(d, names):
         rel = os.path.relpath(d, src)
-        return [n for n in names
-                if _is_output(os.path.normpath(os.path.join(rel, n)) if rel != "." else n)]
+        out = [n for n in names
+               if _is_output(os.path.normpath(os.path.join(rel, n)) if rel != "." else n)]
+        # 0/ is written from the templates 0.orig/ when the case runs
+        if rel == "." and "0" in names and "0.orig" in names:
+            out.append("0")
+        return out
 
     shutil.copytree(src, dst, symlinks=True, ignore=ignore)
     return "cleaned"

@@ -5,7 +5,9 @@ import re
 
 def read_params(path):
     out = {}
-    for line in open(path):
+    with open(path) as fh:
+        lines = fh.read().split("\n")
+    for line in lines:
         m = re.match(r"\s*([A-Za-z_]\w*)\s+([^;]+);", line)
         if m:
             try:

@@ -29,11 +29,16 @@ import sys
 
 from . import parameters
 
-# the inputs whose edits change a run's physics or numerics
+# the inputs whose edits change a run's physics or numerics. The initial
+# fields: the templates 0.orig/ where a case has them (the conveying cases,
+# whose 0/ the Allrun writes from them and caseParameters, both recorded),
+# else 0/ itself
 RECORDED = ["constant/couplingProperties", "constant/transportProperties", "constant/g",
             "system/fvSchemes", "system/fvSolution", "system/blockMeshDict",
             "system/controlDict", "system/decomposeParDict", "DEM/in.liggghts",
-            "DEM/in.insert", "0/U", "0/p", "0/voidfraction"]
+            "DEM/in.insert", "0.orig/U", "0.orig/p", "0.orig/voidfraction",
+            "0/U", "0/p", "0/voidfraction"]
+TEMPLATES = "0.orig"
 TRAILER = b"// ******"
 # entries that change what a run reports or when it stops, not its results:
 # they may change between segments (a guard limit raised to resume)
@@ -54,13 +59,25 @@ def _times(case):
 
 
 def _fields(case):
-    """The fields every written time must hold: those of 0/ that the solver
-    writes (generated cell-centre files excluded)."""
-    d = os.path.join(case, "0")
-    names = [f for f in os.listdir(d) if os.path.isfile(os.path.join(d, f))
-             and not re.match(r"^C[xyz]?$", f) and not f.endswith(".orig")] \
-        if os.path.isdir(d) else []
-    return sorted(set(names) | {"phi"})
+    """The fields every written time must hold: those of 0/ (and of its
+    templates 0.orig/, since 0/ is written only when a run starts) that the
+    solver writes (generated cell-centre files excluded)."""
+    names = set()
+    for sub in ("0", TEMPLATES):
+        d = os.path.join(case, sub)
+        if os.path.isdir(d):
+            names |= {f for f in os.listdir(d) if os.path.isfile(os.path.join(d, f))
+                      and not re.match(r"^C[xyz]?$", f) and not f.endswith((".orig", ".tmp"))}
+    return sorted(names | {"phi"})
+
+
+def _recorded(case):
+    """RECORDED less 0/<field> where 0.orig/<field> exists: that 0/ file is
+    written from the template (recorded) and caseParameters (fingerprinted)
+    after the check, so it is no input of its own."""
+    return [rel for rel in RECORDED
+            if not (rel.startswith("0/") and
+                    os.path.isfile(os.path.join(case, TEMPLATES, rel[2:])))]
 
 
 def incomplete_reason(case, name, fields):
@@ -102,7 +119,7 @@ def _strip(text):
 def _file_changes(case):
     """[(path, [changed lines])] between the recorded copies and the case."""
     out = []
-    for rel in RECORDED:
+    for rel in _recorded(case):
         rec = os.path.join(case, RECORD, "files", rel)
         cur = os.path.join(case, rel)
         if not os.path.exists(rec) and not os.path.exists(cur):
@@ -132,7 +149,7 @@ def _write_record(case, fp):
     os.makedirs(os.path.join(rec, "files"), exist_ok=True)
     with open(os.path.join(rec, "parameters"), "w") as fh:
         fh.write("\n".join(fp) + "\n")
-    for rel in RECORDED:
+    for rel in _recorded(case):
         src = os.path.join(case, rel)
         if os.path.isfile(src):
             dst = os.path.join(rec, "files", rel)

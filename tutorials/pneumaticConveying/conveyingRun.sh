@@ -21,6 +21,9 @@ pav=$(gfParam pAverageFrom)
 echo "pAverageStart ${pav:-$(awk -v t="$endT" 'BEGIN{printf "%.10g", 0.4*t}')};" >system/derivedParameters
 "$GF_PYTHON" "$GF_ROOT/tutorials/pneumaticConveying/inletSchedule.py" caseParameters >constant/inletVelocity ||
     { gfVerdict 1 "${PWD##*/} (bad caseParameters)"; exit 1; }
+# 0/ from the templates in 0.orig/ with every value written out: ParaView's
+# OpenFOAM reader stops at 0.orig/U's $Ugas macro (and shows no time 0)
+"$GF_PYTHON" -m granularpost.initialfields . || { gfVerdict 1 "${PWD##*/} (bad 0.orig/)"; exit 1; }
 [ -f case.foam ] || : >case.foam
 case "$gfState" in
 complete)
