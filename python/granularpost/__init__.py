@@ -3,13 +3,16 @@
 Generic core: caseio (readers/writers of dumps, fields, caseParameters),
 foamio (the checkers' light field readers), parameters (caseParameters
 schemas), runrecord (what a run was made with; fresh, resume, complete),
-casecopy (a case's source files only), stats (steady state, standard
+casecopy (a case's source files only), initialfields (0/ written from the
+templates 0.orig/, values expanded), series (ParaView's particle .series
+files on the fluid's clock), stats (steady state, standard
 errors), plots, synthetic (synthetic fields for tests), restitution
 (restitution <-> damping), references (the validation targets), sweeprun and
 tradestudy (sweeps and trade studies). Scene families: profiles, regime,
 pipeline and headline (conveying pipes), fluidizedbed (liquid beds).
 Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 
-__all__ = ["casecopy", "caseio", "fluidizedbed", "foamio", "headline", "parameters",
-           "pipeline", "plots", "profiles", "references", "regime", "restitution",
-           "runrecord", "stats", "sweeprun", "synthetic", "tradestudy"]
+__all__ = ["casecopy", "caseio", "fluidizedbed", "foamio", "headline", "initialfields",
+           "parameters", "pipeline", "plots", "profiles", "references", "regime",
+           "restitution", "runrecord", "series", "stats", "sweeprun", "synthetic",
+           "tradestudy"]

@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from . import caseio, plots, profiles, regime, stats
+from . import caseio, plots, profiles, regime, series, stats
 
 
 def _json_default(o):
@@ -219,13 +219,27 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=None,
     summary["regime"] = res["regime"]
     summary["regime_metrics"] = res["averaged_metrics"]
     log(format_regime(res))
+    if os.path.isdir(os.path.join(case.path, series.VTK_DIR)):
+        # ParaView's particle series on the fluid's clock (the Allrun writes
+        # it after each solver segment; again here for a case copied or
+        # run by hand)
+        try:
+            s = series.write(case.path, log=log)
+            summary["series"] = {"frames": len(s["main"]), "settling": len(s["settling"])}
+        except (OSError, ValueError) as e:
+            summary["series"] = {"skipped": str(e)}
+            log("series: skipped (%s)" % e)
     if render:
         import subprocess
-        here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        # a 10 s run holds 1000 dumps: 48 evenly spaced frames show it (a
-        # frame costs about a second of software rendering)
-        rc = subprocess.call(["bash", os.path.join(here, "render.sh"), case.path,
+        # the suite's tools (the package sits in <suite>/python/granularpost)
+        tools = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+            os.path.abspath(__file__)))), "tutorials", "tools")
+        # 48 evenly spaced frames at most: a 10 s run writes the fluid 100
+        # times (and its text dumps 1000), a frame costs 1-2 s of software
+        # rendering
+        rc = subprocess.call(["bash", os.path.join(tools, "render.sh"), case.path,
                               os.path.join(out, "snapshots"), "--max", str(render_frames)])
         summary["render"] = "ok" if rc == 0 else "failed (rc %d)" % rc
+        log("snapshots: %s" % summary["render"])
     write_json(os.path.join(out, "summary.json"), summary)
     return summary

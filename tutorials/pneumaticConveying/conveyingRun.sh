@@ -8,7 +8,7 @@ schema="$GF_ROOT/tutorials/pneumaticConveying/caseParameters.schema"
 gfCheckParameters "$schema" || { gfVerdict 1 "${PWD##*/} (bad caseParameters: nothing was run)"; exit 2; }
 endT=$(gfParam endTime); dtF=$(gfParam dtFluid)
 gfPrepareRun "$schema" "$endT" "$dtF" || { gfVerdict 1 "${PWD##*/} (refused: nothing was run)"; exit 2; }
-mkdir -p DEM/post
+mkdir -p DEM/post/vtk
 gfWriteDemParams
 e=$(gfParam restitution); d=$(gfParam d); rho=$(gfParam rhoP); k=$(gfParam kn)
 R="$GF_PYTHON -m granularpost.restitution --d $d --rho $rho --k $k --e $e"
@@ -39,8 +39,10 @@ complete)
     if [ "$np" -gt 1 ] && [ ! -d processor0 ]; then
         gfRun decomposePar || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     fi
-    gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam ||
-        { gfVerdict 1 "${PWD##*/} (run failed; every earlier write kept: rerun ./Allrun to resume)"; exit 1; }
+    gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam; src=$?
+    # the particle series lists what is on disk, a failed segment's writes too
+    "$GF_PYTHON" -m granularpost.series .
+    [ $src = 0 ] || { gfVerdict 1 "${PWD##*/} (run failed; every earlier write kept: rerun ./Allrun to resume)"; exit 1; }
     ;;
 esac
 awk -v a="$dtF" -v b="$(gfParam nDem)" 'BEGIN{printf "%.10g\n", a/b}' >DEM/post/dt

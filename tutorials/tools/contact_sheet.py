@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Contact sheet: tile a series of PNG snapshots (render_snapshots.py output)
-into one image, evenly sampled, each labelled with its file's step/time."""
+"""Contact sheet: tile a series of PNG snapshots (render_scene.py or
+render_snapshots.py output) into one image, evenly sampled, each labelled
+with its file's step/time."""
 import argparse
 import glob
 import math
@@ -20,7 +21,7 @@ def step_of(f):
     return int(nums[-1]) if nums else 0
 
 
-def contact_sheet(files, out, n=12, cols=None, dt=None, title=""):
+def contact_sheet(files, out, n=12, cols=None, dt=None, title="", t0=0.0):
     files = sorted(files, key=step_of)
     if len(files) > n:
         idx = sorted({int(round(i * (len(files) - 1) / (n - 1.0))) for i in range(n)})
@@ -41,8 +42,8 @@ def contact_sheet(files, out, n=12, cols=None, dt=None, title=""):
         if k < len(imgs):
             ax.imshow(imgs[k])
             st = step_of(files[k])
-            ax.set_title(("t = %.3g s" % (st * dt)) if dt else os.path.basename(files[k]),
-                         fontsize=7)
+            ax.set_title(("t = %.3g s" % round(st * dt - t0, 12)) if dt
+                         else os.path.basename(files[k]), fontsize=7)
     if title:
         fig.suptitle(title, fontsize=9)
     fig.tight_layout()
@@ -58,6 +59,9 @@ def main(argv=None):
     ap.add_argument("-n", type=int, default=12, help="at most N snapshots (12)")
     ap.add_argument("--cols", type=int, default=None, help="columns (default automatic)")
     ap.add_argument("--dt", type=float, default=None, help="DEM time step for labels")
+    ap.add_argument("--t0", type=float, default=0.0,
+                    help="time subtracted from step x dt in the labels: settleTime puts "
+                    "them on the fluid's clock (0 when the gas starts)")
     ap.add_argument("--title", default="", help="title")
     a = ap.parse_args(argv)
     files = [f for f in glob.glob(os.path.join(a.dir, "snapshot_*.png"))]
@@ -65,7 +69,7 @@ def main(argv=None):
         print("no snapshot_*.png in %s" % a.dir, file=sys.stderr)
         return 1
     out = a.output or os.path.join(a.dir, "contact_sheet.png")
-    used = contact_sheet(files, out, a.n, a.cols, a.dt, a.title)
+    used = contact_sheet(files, out, a.n, a.cols, a.dt, a.title, a.t0)
     print("contact sheet of %d snapshots: %s" % (len(used), out))
     return 0
 

@@ -1,12 +1,16 @@
 #!/bin/bash
-# render.sh <case> [outdir] [extra render_snapshots.py options]
-# Renders the particle VTK dumps of <case> with pvbatch (spheres coloured by
-# axial velocity, PNG series) and assembles one contact sheet. Starts a
-# private Xvfb when DISPLAY is unset (and stops it at the end). If the case
-# has text dumps but no VTK dumps, converts the text dumps first.
+# render.sh <case> [outdir] [extra render_scene.py / render_snapshots.py options]
+# Renders <case> with pvbatch into PNGs and assembles one contact sheet.
+# A case with the particle series (DEM/post/particles.vtk.series) and a fluid
+# gets the standard picture (render_scene.py): particles coloured by axial
+# velocity over the gas void fraction at each fluid write, times on the
+# fluid's clock. Otherwise (particles only: synthetic cases, runs made
+# before LIGGGHTS wrote VTK) render_snapshots.py draws the particle VTK
+# dumps, converting the text dumps first when there are none. Starts a
+# private Xvfb when DISPLAY is unset (and stops it at the end).
 set -e
 if [ -z "$1" ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
     exit 0
 fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -15,7 +19,13 @@ out="${1:-$case_dir/results/snapshots}"; [ $# -gt 0 ] && shift
 PY=/usr/bin/python3
 PVBATCH="${PVBATCH:-pvbatch}"
 command -v "$PVBATCH" >/dev/null || { echo "render.sh: pvbatch not found" >&2; exit 2; }
-if ! ls "$case_dir"/DEM/post/*.vtk >/dev/null 2>&1; then
+scene=0
+if [ -d "$case_dir/DEM/post/vtk" ] && [ -d "$case_dir/system" ]; then
+    # the series lists what is on disk now (idempotent)
+    "$PY" -m granularpost.series "$case_dir"
+    [ -s "$case_dir/DEM/post/particles.vtk.series" ] && scene=1
+fi
+if [ $scene = 0 ] && ! ls "$case_dir"/DEM/post/*.vtk >/dev/null 2>&1; then
     echo "render.sh: no VTK dumps, converting text dumps"
     "$PY" -c "from granularpost import caseio; \
 print(len(caseio.dumps_to_vtk('$case_dir')), 'VTK files')"
@@ -73,8 +83,18 @@ if [ -z "$DISPLAY" ]; then
     [ -n "$xpid" ] || { echo "render.sh: no free X display" >&2; exit 2; }
 fi
 mkdir -p "$out"
-"$PVBATCH" "$here/render_snapshots.py" "$case_dir" --out "$out" "$@"
+# a frame of an earlier render would enter this one's contact sheet
+rm -f "$out"/snapshot_*.png
 dtarg=""
 [ -f "$case_dir/DEM/post/dt" ] && dtarg="--dt $(cat "$case_dir/DEM/post/dt")"
-"$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg \
-    --title "$(basename "$case_dir")"
+if [ $scene = 1 ]; then
+    "$PVBATCH" "$here/render_scene.py" "$case_dir" --out "$out" "$@"
+    # the frames are named by DEM step; their labels on the fluid's clock
+    t0=$(sed -n 's/^[[:space:]]*settleTime[[:space:]]\{1,\}\([^;]*\);.*/\1/p' "$case_dir/caseParameters" | head -1)
+    "$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg --t0 "${t0:-0}" \
+        --title "$(basename "$case_dir"): particles over the gas void fraction (t: gas flow time)"
+else
+    "$PVBATCH" "$here/render_snapshots.py" "$case_dir" --out "$out" "$@"
+    "$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg \
+        --title "$(basename "$case_dir")"
+fi
