@@ -125,6 +125,11 @@ def main(argv):
     fluid.CellArrays = [a.field]
     fluid.Createcelltopointfiltereddata = 0
     fluid.UpdatePipelineInformation()
+    if not [t for t in fluid.TimestepValues if t > 0] and \
+            os.path.isdir(os.path.join(case, "processor0")):
+        # a parallel run not reconstructed: its writes are in processor*/
+        fluid.CaseType = "Decomposed Case"
+        fluid.UpdatePipelineInformation()
     ftimes = list(fluid.TimestepValues)
     parts = OpenDataFile(os.path.join(case, series.MAIN))
     frames = [(t, st) for t, st in series_frames(case)
