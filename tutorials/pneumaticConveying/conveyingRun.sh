@@ -17,7 +17,7 @@ gfPrepareRun "$schema" "$endT" "$dtF" || { gfVerdict 1 "${PWD##*/} (refused: not
 # gravity, damping, inlet, the resolved parameters: written from caseParameters
 "$GF_PYTHON" -m granularpost.pipecase . || { gfVerdict 1 "${PWD##*/} (bad caseParameters)"; exit 1; }
 P=system/parameters
-mkdir -p DEM/post
+mkdir -p DEM/post/vtk
 [ -f case.foam ] || : >case.foam
 case "$gfState" in
 complete)
@@ -33,8 +33,10 @@ complete)
     if [ "$np" -gt 1 ] && [ ! -d processor0 ]; then
         gfRun decomposePar || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     fi
-    gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam ||
-        { gfVerdict 1 "${PWD##*/} (run failed; every earlier write kept: rerun ./Allrun to resume)"; exit 1; }
+    gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam; src=$?
+    # the particle series lists what is on disk, a failed segment's writes too
+    "$GF_PYTHON" -m granularpost.series .
+    [ $src = 0 ] || { gfVerdict 1 "${PWD##*/} (run failed; every earlier write kept: rerun ./Allrun to resume)"; exit 1; }
     ;;
 esac
 awk -v a="$dtF" -v b="$(gfParam nDem $P)" 'BEGIN{printf "%.10g\n", a/b}' >DEM/post/dt
