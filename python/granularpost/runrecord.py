@@ -56,25 +56,20 @@ def _times(case):
 
 
 def _fields(case):
-    """The fields every written time must hold: those of 0/ (and of its
-    templates 0.orig/, since 0/ is written only when a run starts) that the
-    solver writes (generated cell-centre files excluded)."""
+    """The fields every written time must hold: those of 0/ that the solver
+    writes (generated cell-centre files excluded), and U and phi (a pipe
+    case writes its 0/U when a run starts)."""
     names = set()
-    for sub in ("0", TEMPLATES):
-        d = os.path.join(case, sub)
-        if os.path.isdir(d):
-            names |= {f for f in os.listdir(d) if os.path.isfile(os.path.join(d, f))
-                      and not re.match(r"^C[xyz]?$", f) and not f.endswith((".orig", ".tmp"))}
-    return sorted(names | {"phi"})
+    d = os.path.join(case, "0")
+    if os.path.isdir(d):
+        names |= {f for f in os.listdir(d) if os.path.isfile(os.path.join(d, f))
+                  and not re.match(r"^C[xyz]?$", f) and not f.endswith((".orig", ".tmp"))}
+    return sorted(names | {"phi", "U"})
 
 
 def _recorded(case):
-    """RECORDED less 0/<field> where 0.orig/<field> exists: that 0/ file is
-    written from the template (recorded) and caseParameters (fingerprinted)
-    after the check, so it is no input of its own."""
-    return [rel for rel in RECORDED
-            if not (rel.startswith("0/") and
-                    os.path.isfile(os.path.join(case, TEMPLATES, rel[2:])))]
+    """The recorded inputs a case has (or had)."""
+    return RECORDED
 
 
 def incomplete_reason(case, name, fields):

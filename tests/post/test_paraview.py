@@ -191,9 +191,9 @@ class TestParaViewCase(unittest.TestCase):
         import matplotlib.image as mpimg
         import numpy as np
         img = mpimg.imread(os.path.join(out, pngs[-1]))[:, :, :3]
-        self.assertEqual(img.shape[0], 1200)
-        # the pipe: the left columns (the colour bars are on the right)
-        pipe = img[:, : int(1200 * 0.04 / 1.04) + 16]
+        # the pipe case lies along x: 1200 px long, the colour bars below it
+        self.assertEqual(img.shape[1], 1200)
+        pipe = img[: 40 + int(1200 * 0.04 / 1.04) + 16, :]
         grey = (np.ptp(pipe, axis=2) < 0.03) & (pipe.mean(axis=2) > 0.2) & \
             (pipe.mean(axis=2) < 0.9)
         colour = np.ptp(pipe, axis=2) > 0.3
