@@ -4,6 +4,8 @@ add_library(granularPlugins SHARED
   src/plugin_registry.cpp
   src/register_all.cpp
   src/gf_fix_util.cpp
+  src/gf_args.cpp
+  src/gf_walls.cpp
   src/fix_wall_electrostatic.cpp
   src/fix_rolling_cdt.cpp
   src/fix_breakage_ghadiri.cpp)

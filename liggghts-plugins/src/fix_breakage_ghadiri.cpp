@@ -5,13 +5,13 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "gf_args.h"
+#include "gf_fix_util.h"
 #include "gf_placement.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 #include <algorithm>
@@ -24,9 +24,7 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-using gfPlugins::argReal;
-using gfPlugins::fail;
-using gfPlugins::needValues;
+using gfPlugins::Range;
 namespace L = gfPlugins::law;
 
 namespace {
@@ -39,67 +37,20 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       list_(nullptr), restartTime_(0), restartStep_(0), nChip_(0), nFrag_(0),
       nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
       overlapMax_(0.01), waitMax_(2000), nBlocked_(0) {
-  for (int i = 3; i < narg;) {
-    const char *k = arg[i];
-    auto positive = [&](double &dst) {
-      needValues(error, kStyle, narg, i, 1, k, "one value > 0");
-      dst = argReal(error, kStyle, k, arg[i + 1]);
-      if (dst <= 0.0)
-        fail(error, std::string("Illegal fix breakage/ghadiri command: "
-                                "keyword '") +
-                        k + "' must be > 0");
-      i += 2;
-    };
-    if (strcmp(k, "v_chip") == 0) {
-      positive(p_.vChip);
-    } else if (strcmp(k, "v_frag") == 0) {
-      positive(p_.vFrag);
-    } else if (strcmp(k, "coeff") == 0) {
-      positive(p_.coeff);
-    } else if (strcmp(k, "d_cut") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value >= 0 (m)");
-      p_.dCut = argReal(error, kStyle, k, arg[i + 1]);
-      if (p_.dCut < 0.0)
-        fail(error, "Illegal fix breakage/ghadiri command: keyword 'd_cut' "
-                    "must be >= 0");
-      i += 2;
-    } else if (strcmp(k, "overlap_max") == 0) {
-      needValues(error, kStyle, narg, i, 1, k,
-                 "one value >= 0 (overlap / smaller diameter)");
-      overlapMax_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (overlapMax_ < 0.0)
-        fail(error, "Illegal fix breakage/ghadiri command: keyword "
-                    "'overlap_max' must be >= 0");
-      i += 2;
-    } else if (strcmp(k, "wait_max") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one integer >= 0 (steps)");
-      waitMax_ = gfPlugins::argInt(error, kStyle, k, arg[i + 1]);
-      if (waitMax_ < 0)
-        fail(error, "Illegal fix breakage/ghadiri command: keyword "
-                    "'wait_max' must be >= 0");
-      i += 2;
-    } else if (strcmp(k, "file") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "a file name");
-      fileName_ = arg[i + 1];
-      i += 2;
-    } else if (int used = walls_->parseKeyword(kStyle, narg, arg, i)) {
-      i += used;
-    } else if (strcmp(k, "particles") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
-      particles_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);
-      i += 2;
-    } else {
-      fail(error, std::string("Illegal fix breakage/ghadiri command: unknown "
-                              "keyword '") +
-                      k +
-                      "'; allowed keywords are v_chip, v_frag, coeff, d_cut, "
-                      "overlap_max, wait_max, file, wall, primitive_walls, "
-                      "particles");
-    }
-  }
+  gfPlugins::ArgParser args(error, kStyle);
+  args.real("v_chip", p_.vChip, Range::above(0.0)).info("m/s");
+  args.real("v_frag", p_.vFrag, Range::above(0.0)).info("m/s");
+  args.real("coeff", p_.coeff, Range::above(0.0)).info("SPEC eqs. 13-14");
+  args.real("d_cut", p_.dCut, Range::atLeast(0.0)).info("m");
+  args.real("overlap_max", overlapMax_, Range::atLeast(0.0))
+      .info("overlap / smaller diameter");
+  args.integer("wait_max", waitMax_, Range::atLeast(0.0)).info("steps");
+  args.text("file", fileName_).info("a file name");
+  walls_->addKeywords(args);
+  args.yesNo("particles", particles_);
+  args.parse(narg, arg);
   if (!(p_.vChip < p_.vFrag))
-    fail(error, "Illegal fix breakage/ghadiri command: keywords 'v_chip' and "
-                "'v_frag' must satisfy v_chip < v_frag");
+    args.fail("keywords 'v_chip' and 'v_frag' must satisfy v_chip < v_frag");
 
   npart_ = nullptr;
   part_ = nullptr;
@@ -159,16 +110,7 @@ void FixBreakageGhadiri::init() {
   if (!atom->rmass_flag || !atom->radius_flag)
     error->all(FLERR, "Fix breakage/ghadiri needs atom_style sphere");
   walls_->init();
-  // share the pair style's half list when it holds every pair of an owned
-  // atom (newton_pair off); otherwise build a full list of our own
-  usePairList_ = particles_ && force->pair && !force->newton_pair;
-  if (particles_ && !usePairList_) {
-    const int irequest = neighbor->request(this);
-    neighbor->requests[irequest]->pair = 0;
-    neighbor->requests[irequest]->fix = 1;
-    neighbor->requests[irequest]->half = 0;
-    neighbor->requests[irequest]->full = 1;
-  }
+  usePairList_ = gfPlugins::requestContactList(lmp, this, particles_);
   openLog();
 }
 
@@ -231,7 +173,7 @@ void FixBreakageGhadiri::detect(bool record) {
     }
   };
 
-  NeighList *nl = usePairList_ ? force->pair->list : list_;
+  NeighList *nl = gfPlugins::contactList(lmp, usePairList_, list_);
   if (particles_ && nl) {
     for (int ii = 0; ii < nl->inum; ++ii) {
       const int i = nl->ilist[ii];
@@ -258,21 +200,15 @@ void FixBreakageGhadiri::detect(bool record) {
       }
     }
   }
-  if (walls_->count() > 0) {
-    for (int i = 0; i < nlocal; ++i) {
-      if (!(mask[i] & groupbit))
-        continue;
-      wc_.clear();
-      walls_->contacts(x[i], radius[i], 0.0, wc_);
-      for (const gfPlugins::WallContact &c : wc_) {
-        if (c.overlap <= 0.0)
-          continue;
-        const double vs =
-            std::fabs(v[i][0] * c.n[0] + v[i][1] * c.n[1] + v[i][2] * c.n[2]);
-        consider(i, -1 - c.wall, vs, c.n);
-      }
-    }
-  }
+  if (walls_->count() > 0)
+    walls_->forEachContact(groupbit, [&](int i,
+                                         const gfPlugins::WallContact &c) {
+      // SPEC section 6: v_s relative to the wall (a vibrated mesh moves)
+      const double vs =
+          std::fabs((v[i][0] - c.v[0]) * c.n[0] + (v[i][1] - c.v[1]) * c.n[1] +
+                    (v[i][2] - c.v[2]) * c.n[2]);
+      consider(i, -1 - c.key, vs, c.n);
+    });
   for (int i = 0; i < nlocal; ++i) {
     npart_[i] = ncur_[i];
     for (int q = 0; q < ncur_[i]; ++q)
@@ -531,7 +467,7 @@ double FixBreakageGhadiri::placementScore(const std::vector<L::Piece> &pcs,
       worst = std::max(worst, (r + o.r - d) / (2.0 * std::min(r, o.r)));
     }
     wc_.clear();
-    walls_->contacts(x, r, 0.0, wc_);
+    walls_->contactsAt(x, r, wc_);
     for (const gfPlugins::WallContact &w : wc_)
       worst = std::max(worst, w.overlap / (2.0 * r));
   }

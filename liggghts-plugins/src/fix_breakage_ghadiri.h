@@ -16,9 +16,9 @@ FixStyle(breakage / ghadiri, FixBreakageGhadiri)
 #define GF_FIX_BREAKAGE_GHADIRI_H
 
 #include "fix.h"
-#include "gf_fix_util.h"
 #include "gf_laws.h"
 #include "gf_placement.h"
+#include "gf_walls.h"
 
 #include <cstdio>
 #include <string>

@@ -4,24 +4,20 @@
 #include "error.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "gf_args.h"
+#include "gf_fix_util.h"
 #include "gf_laws.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 #include <cmath>
-#include <cstring>
 #include <mpi.h>
-#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-using gfPlugins::argReal;
-using gfPlugins::fail;
-using gfPlugins::needValues;
+using gfPlugins::Range;
 
 namespace {
 const char *kStyle = "rolling/cdt";
@@ -31,56 +27,19 @@ FixRollingCdt::FixRollingCdt(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), muR_(-1.0), kn_(-1.0), knWall_(-1.0),
       knFromPair_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
       list_(nullptr), usePairList_(false), knProp_(nullptr), reduced_(false) {
-  for (int i = 3; i < narg;) {
-    const char *k = arg[i];
-    if (strcmp(k, "mu_r") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (length in m, >= 0)");
-      muR_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (muR_ < 0.0)
-        fail(error, "Illegal fix rolling/cdt command: keyword 'mu_r' must be "
-                    ">= 0 (a length, m)");
-      i += 2;
-    } else if (strcmp(k, "kn") == 0) {
-      needValues(error, kStyle, narg, i, 1, k,
-                 "a value > 0 (N/m) or 'pair' (property/global kn)");
-      if (strcmp(arg[i + 1], "pair") == 0) {
-        knFromPair_ = true;
-      } else {
-        kn_ = argReal(error, kStyle, k, arg[i + 1]);
-        if (kn_ <= 0.0)
-          fail(error, "Illegal fix rolling/cdt command: keyword 'kn' must be "
-                      "> 0 or 'pair'");
-      }
-      i += 2;
-    } else if (strcmp(k, "kn_wall") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value > 0 (N/m)");
-      knWall_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (knWall_ <= 0.0)
-        fail(error, "Illegal fix rolling/cdt command: keyword 'kn_wall' must "
-                    "be > 0");
-      i += 2;
-    } else if (int used = walls_->parseKeyword(kStyle, narg, arg, i)) {
-      i += used;
-    } else if (strcmp(k, "particles") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
-      particles_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);
-      i += 2;
-    } else {
-      fail(error, std::string("Illegal fix rolling/cdt command: unknown "
-                              "keyword '") +
-                      k +
-                      "'; allowed keywords are mu_r, kn, kn_wall, wall, "
-                      "primitive_walls, particles");
-    }
-  }
-  if (muR_ < 0.0)
-    fail(error, "Illegal fix rolling/cdt command: keyword 'mu_r' is missing");
-  if (kn_ < 0.0 && !knFromPair_)
-    fail(error, "Illegal fix rolling/cdt command: keyword 'kn' is missing "
-                "(a value in N/m or 'pair')");
-  if (knFromPair_ && knWall_ > 0.0)
-    fail(error, "Illegal fix rolling/cdt command: keywords 'kn pair' and "
-                "'kn_wall' contradict (pair stiffness is used for walls too)");
+  gfPlugins::ArgParser args(error, kStyle);
+  args.real("mu_r", muR_, Range::atLeast(0.0)).required().info("a length, m");
+  args.real("kn", kn_, Range::above(0.0))
+      .required()
+      .info("N/m")
+      .orWord("pair", knFromPair_);
+  args.real("kn_wall", knWall_, Range::above(0.0)).info("N/m");
+  walls_->addKeywords(args);
+  args.yesNo("particles", particles_);
+  args.parse(narg, arg);
+  if (knFromPair_ && args.given("kn_wall"))
+    args.fail("keywords 'kn pair' and 'kn_wall' contradict (pair stiffness "
+              "is used for walls too)");
   if (knWall_ < 0.0)
     knWall_ = kn_;
   vector_flag = 1;
@@ -107,17 +66,7 @@ void FixRollingCdt::init() {
                         "kn peratomtypepair (pair style hooke/stiffness)");
   }
   walls_->init();
-  // With newton_pair off the pair style's half list holds every pair of an
-  // owned atom, so it can be shared at no extra build cost; otherwise a
-  // full list of our own is needed (torques on ghosts are not summed back).
-  usePairList_ = particles_ && force->pair && !force->newton_pair;
-  if (particles_ && !usePairList_) {
-    const int irequest = neighbor->request(this);
-    neighbor->requests[irequest]->pair = 0;
-    neighbor->requests[irequest]->fix = 1;
-    neighbor->requests[irequest]->half = 0;
-    neighbor->requests[irequest]->full = 1;
-  }
+  usePairList_ = gfPlugins::requestContactList(lmp, this, particles_);
 }
 
 void FixRollingCdt::init_list(int, NeighList *ptr) { list_ = ptr; }
@@ -163,7 +112,7 @@ void FixRollingCdt::post_force(int) {
     stats_[1] += t;
   };
 
-  NeighList *nl = usePairList_ ? force->pair->list : list_;
+  NeighList *nl = gfPlugins::contactList(lmp, usePairList_, list_);
   if (particles_ && nl) {
     for (int ii = 0; ii < nl->inum; ++ii) {
       const int i = nl->ilist[ii];
@@ -198,22 +147,17 @@ void FixRollingCdt::post_force(int) {
     }
   }
 
-  if (walls_->count() > 0) {
-    for (int i = 0; i < nlocal; ++i) {
-      if (!(mask[i] & groupbit))
-        continue;
-      wc_.clear();
-      walls_->contacts(x[i], radius[i], 0.0, wc_);
-      const double iI = 0.4 * rmass[i] * radius[i] * radius[i];
-      for (const gfPlugins::WallContact &c : wc_) {
-        if (c.overlap <= 0.0)
-          continue;
-        const double kn = knProp_ ? knOf(type[i], type[i]) : knWall_;
-        double wr[3] = {omega[i][0], omega[i][1], omega[i][2]};
-        apply(i, wr, c.n, kn * c.overlap, iI);
-      }
-    }
-  }
+  // a wall does not rotate: w_r = w_i (SPEC section 1, wall contacts)
+  if (walls_->count() > 0)
+    walls_->forEachContact(groupbit, [&](int i,
+                                         const gfPlugins::WallContact &c) {
+      // a wall has its own type in the pair table (the fix's own planes
+      // have none: the particle's type stands in)
+      const double kn =
+          knProp_ ? knOf(type[i], c.type > 0 ? c.type : type[i]) : knWall_;
+      double wr[3] = {omega[i][0], omega[i][1], omega[i][2]};
+      apply(i, wr, c.n, kn * c.overlap, 0.4 * rmass[i] * radius[i] * radius[i]);
+    });
 }
 
 double FixRollingCdt::compute_vector(int n) {

@@ -16,7 +16,7 @@ FixStyle(rolling / cdt, FixRollingCdt)
 #define GF_FIX_ROLLING_CDT_H
 
 #include "fix.h"
-#include "gf_fix_util.h"
+#include "gf_walls.h"
 
 #include <vector>
 
@@ -42,7 +42,6 @@ private:
   class NeighList *list_;
   bool usePairList_; // reuse the pair style's half list (newton_pair off)
   class FixPropertyGlobal *knProp_;
-  std::vector<gfPlugins::WallContact> wc_;
   double stats_[2], statsAll_[2];
   bool reduced_;
   double knOf(int itype, int jtype) const;

@@ -4,37 +4,24 @@
 #include "error.h"
 #include "fix_gravity.h"
 #include "force.h"
+#include "gf_args.h"
 #include "gf_fix_util.h"
 #include "gf_laws.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 
 #include <cmath>
 #include <cstring>
 #include <mpi.h>
-#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-using gfPlugins::argReal;
-using gfPlugins::fail;
-using gfPlugins::needValues;
+using gfPlugins::Range;
 
 namespace {
 const char *kStyle = "wall/electrostatic";
-
-void normalise(double *v, Error *error, const char *keyword) {
-  const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (len <= 0.0)
-    fail(error,
-         std::string("Illegal fix wall/electrostatic command: keyword '") +
-             keyword + "' needs a non-zero vector");
-  for (int k = 0; k < 3; ++k)
-    v[k] /= len;
 }
-} // namespace
 
 FixWallElectrostatic::FixWallElectrostatic(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), mode_(CONSTANT), lambda_(-1.0), g_(9.81),
@@ -44,179 +31,61 @@ FixWallElectrostatic::FixWallElectrostatic(LAMMPS *lmp, int narg, char **arg)
   dir_[0] = dir_[1] = dir_[2] = 0.0;
   point_[0] = point_[1] = point_[2] = 0.0;
   axisDir_[0] = axisDir_[1] = axisDir_[2] = 0.0;
-  bool haveMode = false, haveDir = false, haveAxis = false, haveLo = false,
-       haveHi = false, havePoint = false, haveRadius = false,
-       haveCharge = false, haveCutoff = false;
-  const char *modeName = "";
+  int mode = CONSTANT;
 
-  for (int i = 3; i < narg;) {
-    const char *k = arg[i];
-    if (strcmp(k, "lambda") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (Lambda >= 0)");
-      lambda_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (lambda_ < 0.0)
-        fail(error, "Illegal fix wall/electrostatic command: keyword 'lambda' "
-                    "must be >= 0 (SPEC eq. 12 ratio f_Ew/(m g))");
-      i += 2;
-    } else if (strcmp(k, "mode") == 0) {
-      needValues(error, kStyle, narg, i, 1, k,
-                 "one of 'constant', 'twowalls', 'cylinder'");
-      modeName = arg[i + 1];
-      if (strcmp(modeName, "constant") == 0)
-        mode_ = CONSTANT;
-      else if (strcmp(modeName, "twowalls") == 0)
-        mode_ = TWOWALLS;
-      else if (strcmp(modeName, "cylinder") == 0)
-        mode_ = CYLINDER;
-      else
-        fail(error, std::string("Illegal fix wall/electrostatic command: "
-                                "keyword 'mode' got '") +
-                        modeName +
-                        "'; allowed values are 'constant', 'twowalls', "
-                        "'cylinder'");
-      haveMode = true;
-      i += 2;
-    } else if (strcmp(k, "direction") == 0) {
-      needValues(error, kStyle, narg, i, 3, k, "three values (dx dy dz)");
-      for (int d = 0; d < 3; ++d)
-        dir_[d] = argReal(error, kStyle, k, arg[i + 1 + d]);
-      normalise(dir_, error, k);
-      haveDir = true;
-      i += 4;
-    } else if (strcmp(k, "axis") == 0) {
-      // twowalls takes a Cartesian axis name, cylinder a direction vector
-      if (i + 1 < narg &&
-          (strcmp(arg[i + 1], "x") == 0 || strcmp(arg[i + 1], "y") == 0 ||
-           strcmp(arg[i + 1], "z") == 0)) {
-        axis_ = arg[i + 1][0] - 'x';
-        i += 2;
-      } else {
-        needValues(error, kStyle, narg, i, 3, k,
-                   "'x', 'y' or 'z' (twowalls) or three values ax ay az "
-                   "(cylinder)");
-        for (int d = 0; d < 3; ++d)
-          axisDir_[d] = argReal(error, kStyle, k, arg[i + 1 + d]);
-        normalise(axisDir_, error, k);
-        i += 4;
-      }
-      haveAxis = true;
-    } else if (strcmp(k, "lo") == 0 || strcmp(k, "hi") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (wall position)");
-      const double v = argReal(error, kStyle, k, arg[i + 1]);
-      if (k[0] == 'l') {
-        lo_ = v;
-        haveLo = true;
-      } else {
-        hi_ = v;
-        haveHi = true;
-      }
-      i += 2;
-    } else if (strcmp(k, "point") == 0) {
-      needValues(error, kStyle, narg, i, 3, k, "three values (px py pz)");
-      for (int d = 0; d < 3; ++d)
-        point_[d] = argReal(error, kStyle, k, arg[i + 1 + d]);
-      havePoint = true;
-      i += 4;
-    } else if (strcmp(k, "radius") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (pipe radius > 0)");
-      radius_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (radius_ <= 0.0)
-        fail(error, "Illegal fix wall/electrostatic command: keyword "
-                    "'radius' must be > 0");
-      haveRadius = true;
-      i += 2;
-    } else if (strcmp(k, "dref") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (length > 0)");
-      dref_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (dref_ <= 0.0)
-        fail(error, "Illegal fix wall/electrostatic command: keyword 'dref' "
-                    "must be > 0");
-      drefGiven_ = true;
-      i += 2;
-    } else if (strcmp(k, "g") == 0) {
-      needValues(error, kStyle, narg, i, 1, k,
-                 "a value > 0 or 'gravity' (read from fix gravity)");
-      if (strcmp(arg[i + 1], "gravity") == 0) {
-        gFromGravity_ = true;
-      } else {
-        g_ = argReal(error, kStyle, k, arg[i + 1]);
-        if (g_ <= 0.0)
-          fail(error, "Illegal fix wall/electrostatic command: keyword 'g' "
-                      "must be > 0 or 'gravity'");
-      }
-      i += 2;
-    } else if (strcmp(k, "coulomb") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "'yes' or 'no'");
-      coulomb_ = gfPlugins::argYesNo(error, kStyle, k, arg[i + 1]);
-      i += 2;
-    } else if (strcmp(k, "charge") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (C per particle)");
-      charge_ = argReal(error, kStyle, k, arg[i + 1]);
-      haveCharge = true;
-      i += 2;
-    } else if (strcmp(k, "cutoff") == 0) {
-      needValues(error, kStyle, narg, i, 1, k, "one value (length > 0)");
-      cutoff_ = argReal(error, kStyle, k, arg[i + 1]);
-      if (cutoff_ <= 0.0)
-        fail(error, "Illegal fix wall/electrostatic command: keyword "
-                    "'cutoff' must be > 0");
-      haveCutoff = true;
-      i += 2;
-    } else {
-      fail(error, std::string("Illegal fix wall/electrostatic command: "
-                              "unknown keyword '") +
-                      k +
-                      "'; allowed keywords are lambda, mode, direction, "
-                      "axis, lo, hi, point, radius, dref, g, coulomb, "
-                      "charge, cutoff");
-    }
-  }
+  gfPlugins::ArgParser args(error, kStyle);
+  args.real("lambda", lambda_, Range::atLeast(0.0))
+      .required()
+      .info("SPEC eq. 12 ratio f_Ew/(m g)");
+  args.word("mode", mode, {"constant", "twowalls", "cylinder"}).required();
+  args.reals("direction", dir_, 3, true).info("dx dy dz");
+  // twowalls takes a Cartesian axis name, cylinder a direction vector
+  args.reals("axis", axisDir_, 3, true)
+      .info("ax ay az (cylinder)")
+      .orWord({"x", "y", "z"}, axis_);
+  args.real("lo", lo_).info("wall position");
+  args.real("hi", hi_).info("wall position");
+  args.reals("point", point_, 3).info("px py pz");
+  args.real("radius", radius_, Range::above(0.0)).info("pipe radius");
+  args.real("dref", dref_, Range::above(0.0)).info("length");
+  args.real("g", g_, Range::above(0.0))
+      .info("m/s^2")
+      .orWord("gravity", gFromGravity_);
+  args.yesNo("coulomb", coulomb_);
+  args.real("charge", charge_).info("C per particle");
+  args.real("cutoff", cutoff_, Range::above(0.0)).info("length");
+  args.parse(narg, arg);
+  mode_ = static_cast<Mode>(mode);
+  drefGiven_ = args.given("dref");
 
-  if (lambda_ < 0.0)
-    fail(error, "Illegal fix wall/electrostatic command: keyword 'lambda' is "
-                "missing");
-  if (!haveMode)
-    fail(error, "Illegal fix wall/electrostatic command: keyword 'mode' is "
-                "missing; allowed values are 'constant', 'twowalls', "
-                "'cylinder'");
   if (mode_ == CONSTANT) {
-    if (!haveDir)
-      fail(error, "Illegal fix wall/electrostatic command: mode constant "
-                  "needs keyword 'direction'");
-    if (haveAxis || haveLo || haveHi || havePoint || haveRadius || drefGiven_)
-      fail(error, "Illegal fix wall/electrostatic command: mode constant "
-                  "takes only keyword 'direction' for its geometry (not "
-                  "axis, lo, hi, point, radius, dref)");
+    args.needs("mode constant", {"direction"});
+    args.excludes("mode constant (its geometry is keyword 'direction' only)",
+                  {"axis", "lo", "hi", "point", "radius", "dref"});
   } else if (mode_ == TWOWALLS) {
-    if (axis_ < 0 || !haveLo || !haveHi)
-      fail(error, "Illegal fix wall/electrostatic command: mode twowalls "
-                  "needs keywords 'axis' (x, y or z), 'lo' and 'hi'");
-    if (haveDir || havePoint || haveRadius)
-      fail(error, "Illegal fix wall/electrostatic command: mode twowalls does "
-                  "not take keywords 'direction', 'point', 'radius'");
+    args.needs("mode twowalls", {"axis", "lo", "hi"});
+    if (axis_ < 0)
+      args.fail("mode twowalls needs keyword 'axis' x, y or z (not a vector)");
+    args.excludes("mode twowalls", {"direction", "point", "radius"});
     if (!(hi_ > lo_))
-      fail(error, "Illegal fix wall/electrostatic command: keywords 'lo' and "
-                  "'hi' must satisfy lo < hi");
+      args.fail("keywords 'lo' and 'hi' must satisfy lo < hi");
     if (!drefGiven_)
       dref_ = 0.25 * (hi_ - lo_);
   } else {
-    if (!haveAxis || axis_ >= 0 || !havePoint || !haveRadius)
-      fail(error, "Illegal fix wall/electrostatic command: mode cylinder "
-                  "needs keywords 'point' px py pz, 'axis' ax ay az and "
-                  "'radius' R");
-    if (haveDir || haveLo || haveHi)
-      fail(error, "Illegal fix wall/electrostatic command: mode cylinder does "
-                  "not take keywords 'direction', 'lo', 'hi'");
+    args.needs("mode cylinder", {"point", "axis", "radius"});
+    if (axis_ >= 0)
+      args.fail("mode cylinder needs keyword 'axis' ax ay az (a vector, not "
+                "x, y or z)");
+    args.excludes("mode cylinder", {"direction", "lo", "hi"});
     // the wall gap of a pipe is its diameter
     if (!drefGiven_)
       dref_ = 0.25 * (2.0 * radius_);
   }
-  if (coulomb_ && (!haveCharge || !haveCutoff))
-    fail(error, "Illegal fix wall/electrostatic command: 'coulomb yes' needs "
-                "keywords 'charge' and 'cutoff'");
-  if (!coulomb_ && (haveCharge || haveCutoff))
-    fail(error, "Illegal fix wall/electrostatic command: keywords 'charge' "
-                "and 'cutoff' need 'coulomb yes'");
+  if (coulomb_)
+    args.needs("'coulomb yes'", {"charge", "cutoff"});
+  else
+    args.excludes("'coulomb no' (charge and cutoff need 'coulomb yes')",
+                  {"charge", "cutoff"});
 
   vector_flag = 1;
   size_vector = 6;
@@ -247,11 +116,7 @@ void FixWallElectrostatic::init() {
   if (coulomb_) {
     // A fix cannot reverse-communicate forces on ghosts after the pair
     // stage, so a full list lets each owner add only its own share.
-    const int irequest = neighbor->request(this);
-    neighbor->requests[irequest]->pair = 0;
-    neighbor->requests[irequest]->fix = 1;
-    neighbor->requests[irequest]->half = 0;
-    neighbor->requests[irequest]->full = 1;
+    gfPlugins::requestFullList(lmp, this);
   }
 }
 

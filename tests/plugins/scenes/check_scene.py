@@ -220,12 +220,18 @@ def c_roll_plane():
         roll_plane(plane)
 
 
-def roll_plane(plane):
-    mur, R = 5e-5, 1.4e-3
+FLOORS = {0: 'read from fix wall/gran primitive zplane',
+          1: 'given to the fix (wall plane)',
+          2: 'a mesh wall of two triangles (fix mesh/surface)',
+          3: 'a mesh wall hidden from the fix (mesh_walls no)'}
+
+
+def roll_fit(plane, mur=5e-5, R=1.4e-3):
+    """Runs roll_plane.in; returns the thermo rows, the index where rolling
+    starts and the fitted rolling deceleration."""
     text, _ = must_run('roll_plane.in', 'roll_plane_%d' % plane, mur=mur,
                        plane=plane)
-    print('floor %s' % ('given to the fix (wall plane)' if plane else
-                        'read from fix wall/gran primitive zplane'))
+    print('floor %s' % FLOORS[plane])
     hdr, rows = thermo(text)[-1]
     t = [r[1] for r in rows]
     v = [r[2] for r in rows]
@@ -243,11 +249,21 @@ def roll_plane(plane):
     mv = sum(v[i] for i in fit) / n
     slope = sum((t[i] - mt) * (v[i] - mv) for i in fit) / \
         sum((t[i] - mt) ** 2 for i in fit)
+    return rows, i0, -slope, n
+
+
+def roll_plane(plane):
+    mur, R = 5e-5, 1.4e-3
+    rows, i0, decel, n = roll_fit(plane, mur, R)
+    t = [r[1] for r in rows]
+    v = [r[2] for r in rows]
+    w = [r[3] for r in rows]
+    vr = v[i0]
     a_exp = 5 * mur * G / (7 * R)
-    err = abs(-slope - a_exp) / a_exp
+    err = abs(decel - a_exp) / a_exp
     check(err < 0.01, 'rolling on a plane: deceleration %.6f m/s^2 vs '
           '5 mu_r g/(7R) = %.6f (rel. error %.2e < 1 %%, %d samples)' %
-          (-slope, a_exp, err, n))
+          (decel, a_exp, err, n))
     t_stop = vr / a_exp + t[i0]
     late = [i for i in range(len(t)) if t[i] > t_stop + 0.02]
     vmax = max(abs(v[i]) for i in late)
@@ -262,6 +278,20 @@ def roll_plane(plane):
           'rolling on a plane: at rest after stopping (%d samples, '
           'max |v| = %.1e m/s, max |w| = %.1e 1/s, drift %.1e m)' %
           (len(late), vmax, wmax, drift))
+
+
+def c_roll_mesh():
+    """The same law and target as roll_plane on a mesh floor, which fix
+    rolling/cdt sees through the shared wall module; hidden from the fix
+    (mesh_walls no: what it saw before) the sphere keeps rolling."""
+    roll_plane(2)
+    mur, R = 5e-5, 1.4e-3
+    a_exp = 5 * mur * G / (7 * R)
+    _, _, decel, n = roll_fit(3, mur, R)
+    check(abs(decel) < 0.02 * a_exp,
+          'mesh floor hidden from the fix: no rolling resistance, '
+          'deceleration %.2e m/s^2 (< 2 %% of %.6f, %d samples)' %
+          (decel, a_exp, n))
 
 
 def c_roll_match():
@@ -365,53 +395,73 @@ RHO, D0 = 1123.0, 2.8e-3
 
 def c_break_single():
     for v in (3, 8, 15):
-        text, d = must_run('break_single.in', 'single_%d' % v, v=v)
-        ev = events(os.path.join(d, 'events.txt'))
-        frames = read_dump(os.path.join(d, 'single.dump'))
-        last = frames[max(frames)]
-        if v == 3:
-            check(len(ev) == 0 and len(last) == 1 and
-                  abs(last[0]['radius'] - D0 / 2) == 0.0,
-                  'impact at 3 m/s: no event, one particle of unchanged '
-                  'size (%d events, %d particles)' % (len(ev), len(last)))
-            continue
-        ok = len(ev) == 1
-        check(ok, 'impact at %d m/s: exactly one event (%d)' % (v, len(ev)))
-        if not ok:
-            continue
-        e = ev[0]
-        check(abs(e['vs'] - v) / v < 5e-3,
-              'impact at %d m/s: logged v_s = %.6f within 0.5 %% of the '
-              'impact speed (contact force acts over the onset step)' %
-              (v, e['vs']))
-        vs = e['vs']
-        sizes = sorted(2 * a['radius'] for a in last)
-        m_before = RHO * math.pi / 6 * D0 ** 3
-        m_after = sum(a['mass'] for a in last)
-        if v == 8:
-            ds = (2e-4 * RHO * vs ** 2 * D0 ** 4) ** (1 / 3)
-            dm = (D0 ** 3 - ds ** 3) ** (1 / 3)
-            check(e['mech'] == 1 and len(last) == 2 and
-                  abs(sizes[0] - ds) / ds < 1e-9 and
-                  abs(sizes[1] - dm) / dm < 1e-9,
-                  'impact at 8 m/s: one chip, d_s = %.6e m (eq. 13: %.6e), '
-                  'mother %.6e m (predicted %.6e)' % (sizes[0], ds, sizes[1],
-                                                      dm))
-        else:
-            ds = D0 * math.sqrt(2e-4 * RHO * vs ** 2 * D0)
-            n = int(math.floor((D0 / ds) ** 3))
-            drem = (D0 ** 3 - n * ds ** 3) ** (1 / 3)
-            nfrag = sum(1 for s in sizes if abs(s - ds) / ds < 1e-9)
-            nrem = sum(1 for s in sizes if abs(s - drem) / drem < 1e-7)
-            check(e['mech'] == 2 and nfrag == n and nrem == 1 and
-                  len(last) == n + 1,
-                  'impact at 15 m/s: fragmentation into %d fragments of '
-                  'd_s = %.6e m (eq. 14: %.6e) + remainder %.6e m' %
-                  (nfrag, sizes[-1], ds, drem))
-        check(abs(m_after - m_before) / m_before < 1e-14,
-              'impact at %d m/s: mass conserved, rel. error %.1e' %
-              (v, abs(m_after - m_before) / m_before))
-        overlap_check(frames, ev, 'impact at %d m/s' % v)
+        break_single(v)
+
+
+def c_break_mesh():
+    """break_single's impacts on a mesh floor (two triangles, shared edge
+    under the particle): the same events and sizes; a floor moving up at
+    2 m/s turns a 3 m/s fall (no event on a fixed floor) into a 5 m/s
+    impact, since v_s is relative to the wall."""
+    for v in (8, 15):
+        break_single(v, mesh=1)
+    break_single(3, mesh=1, u=2)
+
+
+def break_single(v, mesh=0, u=0):
+    """One particle falling at v onto the floor (a mesh wall moving up at u
+    when mesh=1): below v_chip nothing, then eq. 13 or eq. 14 at v + u."""
+    vi = v + u
+    label = 'impact at %g m/s' % vi + (' on a mesh floor' if mesh else '') + \
+        (' (fall %g m/s, floor up %g m/s)' % (v, u) if u else '')
+    name = 'single_%d' % v + ('_mesh%g' % u if mesh else '')
+    text, d = must_run('break_single.in', name, v=v, mesh=mesh, u=u)
+    ev = events(os.path.join(d, 'events.txt'))
+    frames = read_dump(os.path.join(d, 'single.dump'))
+    last = frames[max(frames)]
+    if vi < 4:
+        check(len(ev) == 0 and len(last) == 1 and
+              abs(last[0]['radius'] - D0 / 2) == 0.0,
+              '%s: no event, one particle of unchanged size (%d events, '
+              '%d particles)' % (label, len(ev), len(last)))
+        return
+    ok = len(ev) == 1
+    check(ok, '%s: exactly one event (%d)' % (label, len(ev)))
+    if not ok:
+        return
+    e = ev[0]
+    check(abs(e['vs'] - vi) / vi < 5e-3,
+          '%s: logged v_s = %.6f within 0.5 %% of the impact speed (contact '
+          'force acts over the onset step)' % (label, e['vs']))
+    vs = e['vs']
+    sizes = sorted(2 * a['radius'] for a in last)
+    m_before = RHO * math.pi / 6 * D0 ** 3
+    m_after = sum(a['mass'] for a in last)
+    if vi < 13:
+        ds = (2e-4 * RHO * vs ** 2 * D0 ** 4) ** (1 / 3)
+        dm = (D0 ** 3 - ds ** 3) ** (1 / 3)
+        check(e['mech'] == 1 and len(last) == 2 and
+              abs(sizes[0] - ds) / ds < 1e-9 and
+              abs(sizes[1] - dm) / dm < 1e-9,
+              '%s: one chip, d_s = %.6e m (eq. 13: %.6e), mother %.6e m '
+              '(predicted %.6e)' % (label, sizes[0], ds, sizes[1], dm))
+    else:
+        ds = D0 * math.sqrt(2e-4 * RHO * vs ** 2 * D0)
+        n = int(math.floor((D0 / ds) ** 3))
+        drem = (D0 ** 3 - n * ds ** 3) ** (1 / 3)
+        nfrag = sum(1 for s in sizes if abs(s - ds) / ds < 1e-9)
+        nrem = sum(1 for s in sizes if abs(s - drem) / drem < 1e-7)
+        check(e['mech'] == 2 and nfrag == n and nrem == 1 and
+              len(last) == n + 1,
+              '%s: fragmentation into %d fragments of d_s = %.6e m (eq. 14: '
+              '%.6e) + remainder %.6e m' % (label, nfrag, sizes[-1], ds, drem))
+    check(abs(m_after - m_before) / m_before < 1e-14,
+          '%s: mass conserved, rel. error %.1e' %
+          (label, abs(m_after - m_before) / m_before))
+    # the check measures overlap with a floor at z = 0: the moving floor
+    # has risen by then
+    if not u:
+        overlap_check(frames, ev, label)
 
 
 def overlaps(rows, i):
