@@ -27,17 +27,13 @@ using namespace FixConst;
 using gfPlugins::Range;
 namespace L = gfPlugins::law;
 
-namespace {
-const char *kStyle = "breakage/ghadiri";
-}
-
 FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), fileName_("breakage_events.txt"), fp_(nullptr),
       restarted_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
       list_(nullptr), restartTime_(0), restartStep_(0), nChip_(0), nFrag_(0),
       nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
       overlapMax_(0.01), waitMax_(2000), nBlocked_(0) {
-  gfPlugins::ArgParser args(error, kStyle);
+  gfPlugins::ArgParser args(error, style);
   args.real("v_chip", p_.vChip, Range::above(0.0)).info("m/s");
   args.real("v_frag", p_.vFrag, Range::above(0.0)).info("m/s");
   args.real("coeff", p_.coeff, Range::above(0.0)).info("SPEC eqs. 13-14");
@@ -180,13 +176,9 @@ void FixBreakageGhadiri::detect(bool record) {
       const int *jlist = nl->firstneigh[i];
       for (int jj = 0; jj < nl->numneigh[i]; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
-        double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        const double rsum = radius[i] + radius[j];
-        if (r2 >= rsum * rsum || r2 <= 0.0)
+        double n[3], overlap;
+        if (!gfPlugins::touching(x, radius, i, j, n, overlap))
           continue;
-        const double r = std::sqrt(r2);
-        const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
         // SPEC section 6: v_s is the normal part of the relative velocity
         const double vs =
             std::fabs((v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1] +

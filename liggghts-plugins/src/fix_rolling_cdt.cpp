@@ -19,15 +19,11 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using gfPlugins::Range;
 
-namespace {
-const char *kStyle = "rolling/cdt";
-}
-
 FixRollingCdt::FixRollingCdt(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), muR_(-1.0), kn_(-1.0), knWall_(-1.0),
       knFromPair_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
       list_(nullptr), usePairList_(false), knProp_(nullptr), reduced_(false) {
-  gfPlugins::ArgParser args(error, kStyle);
+  gfPlugins::ArgParser args(error, style);
   args.real("mu_r", muR_, Range::atLeast(0.0)).required().info("a length, m");
   args.real("kn", kn_, Range::above(0.0))
       .required()
@@ -124,14 +120,10 @@ void FixRollingCdt::post_force(int) {
         const int j = jlist[jj] & NEIGHMASK;
         if (!(mask[j] & groupbit))
           continue;
-        double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        const double rsum = radius[i] + radius[j];
-        if (r2 >= rsum * rsum || r2 <= 0.0)
+        double n[3], overlap;
+        if (!gfPlugins::touching(x, radius, i, j, n, overlap))
           continue;
-        const double r = std::sqrt(r2);
-        const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
-        const double fcn = knOf(type[i], type[j]) * (rsum - r);
+        const double fcn = knOf(type[i], type[j]) * overlap;
         const double ij_ = 0.4 * rmass[j] * radius[j] * radius[j];
         double wr[3] = {omega[i][0] - omega[j][0], omega[i][1] - omega[j][1],
                         omega[i][2] - omega[j][2]};

@@ -19,10 +19,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using gfPlugins::Range;
 
-namespace {
-const char *kStyle = "wall/electrostatic";
-}
-
 FixWallElectrostatic::FixWallElectrostatic(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), mode_(CONSTANT), lambda_(-1.0), g_(9.81),
       gFromGravity_(false), axis_(-1), lo_(0), hi_(0), radius_(-1.0),
@@ -33,7 +29,7 @@ FixWallElectrostatic::FixWallElectrostatic(LAMMPS *lmp, int narg, char **arg)
   axisDir_[0] = axisDir_[1] = axisDir_[2] = 0.0;
   int mode = CONSTANT;
 
-  gfPlugins::ArgParser args(error, kStyle);
+  gfPlugins::ArgParser args(error, style);
   args.real("lambda", lambda_, Range::atLeast(0.0))
       .required()
       .info("SPEC eq. 12 ratio f_Ew/(m g)");

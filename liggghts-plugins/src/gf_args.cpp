@@ -71,63 +71,52 @@ ArgParser::ArgParser(LAMMPS_NS::Error *error, const char *style)
 
 ArgParser::Entry &ArgParser::last() { return entries_.back(); }
 
+ArgParser::Entry &ArgParser::add(const char *kw, Kind kind) {
+  entries_.push_back(Entry());
+  entries_.back().kw = kw;
+  entries_.back().kind = kind;
+  return entries_.back();
+}
+
 ArgParser &ArgParser::real(const char *kw, double &dst, Range r) {
-  Entry e;
-  e.kw = kw;
-  e.kind = REAL;
+  Entry &e = add(kw, REAL);
   e.dreal = &dst;
   e.range = r;
-  entries_.push_back(e);
   return *this;
 }
 
 ArgParser &ArgParser::integer(const char *kw, int &dst, Range r) {
-  Entry e;
-  e.kw = kw;
-  e.kind = INT;
+  Entry &e = add(kw, INT);
   e.dint = &dst;
   e.range = r;
-  entries_.push_back(e);
   return *this;
 }
 
 ArgParser &ArgParser::yesNo(const char *kw, bool &dst) {
-  Entry e;
-  e.kw = kw;
-  e.kind = YESNO;
+  Entry &e = add(kw, YESNO);
   e.dbool = &dst;
-  entries_.push_back(e);
   return *this;
 }
 
 ArgParser &ArgParser::word(const char *kw, int &dst,
                            std::initializer_list<const char *> words) {
-  Entry e;
-  e.kw = kw;
-  e.kind = WORD;
+  Entry &e = add(kw, WORD);
   e.dint = &dst;
   e.words.assign(words.begin(), words.end());
-  entries_.push_back(e);
   return *this;
 }
 
 ArgParser &ArgParser::text(const char *kw, std::string &dst) {
-  Entry e;
-  e.kw = kw;
-  e.kind = TEXT;
+  Entry &e = add(kw, TEXT);
   e.dtext = &dst;
-  entries_.push_back(e);
   return *this;
 }
 
 ArgParser &ArgParser::reals(const char *kw, double *dst, int n, bool unit) {
-  Entry e;
-  e.kw = kw;
-  e.kind = REALS;
+  Entry &e = add(kw, REALS);
   e.dreal = dst;
   e.n = n;
   e.unit = unit;
-  entries_.push_back(e);
   return *this;
 }
 

@@ -92,6 +92,7 @@ private:
     int count = 0;
   };
   Entry &last();
+  Entry &add(const char *kw, Kind kind);
   const Entry *find(const char *kw) const;
   std::string expects(const Entry &e) const;
   std::string prefix() const;

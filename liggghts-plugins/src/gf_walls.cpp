@@ -153,8 +153,19 @@ void WallSet::findPatches(Mesh &m) {
   }
 }
 
+// Node velocities of a moving mesh (NULL when it does not move), which
+// fix move/mesh keeps in the element property "v".
+double ***WallSet::nodeVelocities(Mesh &m) {
+  LAMMPS_NS::MultiVectorContainer<double, 3, 3> *v =
+      m.fix->triMesh()
+          ->prop()
+          .getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>(
+              "v");
+  return v ? v->begin() : nullptr;
+}
+
 bool WallSet::meshContact(Mesh &m, int iTri, double *x, double r,
-                          WallContact &c) {
+                          double ***vNodes, WallContact &c) {
   TriMesh *mesh = m.fix->triMesh();
   double delta[3], bary[3];
   int barySign;
@@ -171,16 +182,10 @@ bool WallSet::meshContact(Mesh &m, int iTri, double *x, double r,
     c.n[k] = -delta[k] / len;
     c.v[k] = 0.0;
   }
-  LAMMPS_NS::MultiVectorContainer<double, 3, 3> *vNodes =
-      mesh->prop()
-          .getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>(
-              "v");
-  if (vNodes) {
-    double ***v = vNodes->begin();
+  if (vNodes)
     for (int k = 0; k < 3; ++k)
-      c.v[k] = bary[0] * v[iTri][0][k] + bary[1] * v[iTri][1][k] +
-               bary[2] * v[iTri][2][k];
-  }
+      c.v[k] = bary[0] * vNodes[iTri][0][k] + bary[1] * vNodes[iTri][1][k] +
+               bary[2] * vNodes[iTri][2][k];
   c.type = m.fix->atomTypeWall();
   const int id = mesh->id(iTri);
   c.key = m.keyBase + (id < static_cast<int>(m.patchOfId.size())
@@ -224,11 +229,12 @@ void WallSet::update(int groupbit) {
     TriMesh *mesh = m.fix->triMesh();
     LAMMPS_NS::FixNeighlistMesh *nl = m.fix->meshNeighlist();
     const int nall = mesh->sizeLocal() + mesh->sizeGhost();
+    double ***vNodes = nodeVelocities(m);
     WallContact c;
     for (int iTri = 0; iTri < nall; ++iTri)
       for (int i : nl->get_contact_list(iTri))
         if (i < nlocal && (mask[i] & groupbit) &&
-            meshContact(m, iTri, x[i], radius[i], c))
+            meshContact(m, iTri, x[i], radius[i], vNodes, c))
           found_.push_back(std::make_pair(i, c));
   }
   // counting sort by atom, so contacts(i) is a slice
@@ -262,9 +268,10 @@ void WallSet::contactsAt(const double *x, double r,
       findPatches(m);
     TriMesh *mesh = m.fix->triMesh();
     const int nall = mesh->sizeLocal() + mesh->sizeGhost();
+    double ***vNodes = nodeVelocities(m);
     for (int iTri = 0; iTri < nall; ++iTri)
       if (mesh->resolveTriSphereNeighbuild(iTri, r, xx, 0.0) &&
-          meshContact(m, iTri, xx, r, c))
+          meshContact(m, iTri, xx, r, vNodes, c))
         out.push_back(c);
   }
   keepDeepest(out, from);

@@ -87,7 +87,9 @@ private:
   void addPlane(const double *pn);
   void primitiveContacts(const double *x, double r,
                          std::vector<WallContact> &out);
-  bool meshContact(Mesh &m, int iTri, double *x, double r, WallContact &c);
+  double ***nodeVelocities(Mesh &m);
+  bool meshContact(Mesh &m, int iTri, double *x, double r, double ***vNodes,
+                   WallContact &c);
   void findPatches(Mesh &m);
   static void keepDeepest(std::vector<WallContact> &out, size_t from);
 
