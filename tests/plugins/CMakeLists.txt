@@ -12,7 +12,7 @@ target_link_libraries(pluginRegistryTests PRIVATE granularPlugins GTest::gtest)
 gtest_discover_tests(pluginRegistryTests PROPERTIES LABELS unit)
 
 set(GF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
-foreach(check elec_modes elec_lambda0 elec_incline roll_plane roll_mesh roll_match
+foreach(check elec_modes elec_lambda0 elec_incline roll_plane roll_mesh roll_bend roll_match
         roll_heap break_single break_mesh break_mass break_overlap break_restart
         bad_input)
   add_test(NAME plugin_${check}

@@ -244,12 +244,16 @@ def roll_fit(plane, mur=5e-5, R=1.4e-3):
     vr = v[i0]
     roll = range(i0, len(t))
     fit = [i for i in roll if v[i] > 0.1 * vr]
-    n = len(fit)
-    mt = sum(t[i] for i in fit) / n
-    mv = sum(v[i] for i in fit) / n
-    slope = sum((t[i] - mt) * (v[i] - mv) for i in fit) / \
-        sum((t[i] - mt) ** 2 for i in fit)
-    return rows, i0, -slope, n
+    return rows, i0, -slope(t, v, fit), len(fit)
+
+
+def slope(t, v, idx):
+    """Least-squares dv/dt over the samples idx."""
+    n = len(idx)
+    mt = sum(t[i] for i in idx) / n
+    mv = sum(v[i] for i in idx) / n
+    return sum((t[i] - mt) * (v[i] - mv) for i in idx) / \
+        sum((t[i] - mt) ** 2 for i in idx)
 
 
 def roll_plane(plane):
@@ -292,6 +296,45 @@ def c_roll_mesh():
           'mesh floor hidden from the fix: no rolling resistance, '
           'deceleration %.2e m/s^2 (< 2 %% of %.6f, %d samples)' %
           (decel, a_exp, n))
+
+
+def c_roll_bend():
+    """Down a mesh incline (tan theta = 0.05) over a concave STL bend onto a
+    mesh flat: rolling acceleration 5/7 g (sin theta - mu_r cos theta / R)
+    on the incline, deceleration 5 mu_r g / (7R) on the flat; with the mesh
+    hidden from the fix 5/7 g sin theta and none."""
+    mur, R, tn = 5e-5, 1.4e-3, 0.05
+    th = math.atan(tn)
+    a_fl = 5 * mur * G / (7 * R)
+    for meshfix in (1, 0):
+        text, _ = must_run('roll_bend.in', 'roll_bend_%d' % meshfix, mur=mur,
+                           meshfix=meshfix)
+        rows = thermo(text)[-1][1]
+        t = [r[1] for r in rows]
+        v = [math.copysign(math.hypot(r[2], r[3]), r[2]) for r in rows]
+        w = [r[4] for r in rows]
+        x = [r[5] for r in rows]
+        # incline: clear of the start and of the bend; flat: rolling again
+        # after the small hops at the bend
+        up = [i for i in range(len(t)) if -0.0115 < x[i] < -0.002]
+        i1 = next(i for i in range(len(t)) if x[i] > 0.004)
+        vb = v[i1]
+        flat = [i for i in range(i1, len(t)) if v[i] > 0.1 * vb and
+                abs(v[i] - w[i] * R) < 0.01 * v[i]]
+        a_up, a_down = slope(t, v, up), -slope(t, v, flat)
+        e_up = 5.0 / 7.0 * G * (math.sin(th) -
+                                meshfix * mur / R * math.cos(th))
+        e_down = meshfix * a_fl
+        label = 'STL bend, mesh %s the fix' % ('seen by' if meshfix else
+                                               'hidden from')
+        check(abs(a_up - e_up) < 0.01 * e_up,
+              '%s: incline acceleration %.6f m/s^2 vs 5/7 g (sin theta%s) = '
+              '%.6f (%d samples, within 1 %%)' %
+              (label, a_up, ' - mu_r cos theta / R' if meshfix else '',
+               e_up, len(up)))
+        check(abs(a_down - e_down) < 0.01 * a_fl,
+              '%s: flat deceleration %.6f m/s^2 vs %.6f (%d samples, within '
+              '1 %% of 5 mu_r g/(7R))' % (label, a_down, e_down, len(flat)))
 
 
 def c_roll_match():
