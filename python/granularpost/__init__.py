@@ -4,12 +4,13 @@ Generic core: caseio (readers/writers of dumps, fields, caseParameters),
 foamio (the checkers' light field readers), parameters (caseParameters
 schemas), runrecord (what a run was made with; fresh, resume, complete),
 casecopy (a case's source files only), stats (steady state, standard
-errors), plots, synthetic (synthetic fields for tests), restitution
-(restitution <-> damping), references (the validation targets), sweeprun and
+errors), csvio (tables: the units line, one name per quantity), plots,
+synthetic (synthetic fields for tests), restitution (restitution <->
+damping), references (the validation targets), sweeprun and
 tradestudy (sweeps and trade studies). Scene families: profiles, regime,
 pipeline and headline (conveying pipes), fluidizedbed (liquid beds).
 Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 
-__all__ = ["casecopy", "caseio", "fluidizedbed", "foamio", "headline", "parameters",
+__all__ = ["casecopy", "caseio", "csvio", "fluidizedbed", "foamio", "headline", "parameters",
            "pipeline", "plots", "profiles", "references", "regime", "restitution",
            "runrecord", "stats", "sweeprun", "synthetic", "tradestudy"]

@@ -1,8 +1,6 @@
 """Plots and tables (matplotlib, Agg backend) and small CSV helpers."""
 
-import csv
 import math
-import os
 
 import matplotlib
 
@@ -10,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import stats  # noqa: E402
+from . import csvio, stats  # noqa: E402
 
 REGIME_STYLE = {
     "dispersed": ("o", "tab:blue"),
@@ -26,48 +24,20 @@ REGIME_STYLE = {
 
 
 # --------------------------------------------------------------------------
-# CSV helpers
+# CSV helpers (granularpost.csvio: the units line, the one name per quantity)
 # --------------------------------------------------------------------------
-def write_csv(path, columns, rows, header_comment=None):
-    """columns: list of names; rows: iterable of sequences or dicts."""
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    with open(path, "w", newline="") as fh:
-        if header_comment:
-            for line in header_comment.strip().split("\n"):
-                fh.write("# %s\n" % line)
-        w = csv.writer(fh)
-        w.writerow(columns)
-        for r in rows:
-            if isinstance(r, dict):
-                r = [r.get(c, "") for c in columns]
-            w.writerow([_fmt(v) for v in r])
-
-
-def _fmt(v):
-    if isinstance(v, (float, np.floating)):
-        return "%.8g" % v
-    if isinstance(v, (np.integer,)):
-        return str(int(v))
-    return v
+def write_csv(path, columns, rows, header_comment=None, units=None):
+    """columns: list of names; rows: iterable of sequences or dicts; every
+    column gets its unit on the '# units:' line (units: {column: unit} for
+    columns the suite's table does not know). Floats to 8 digits."""
+    return csvio.write_csv(path, columns, rows, header_comment=header_comment, units=units)
 
 
 def read_csv(path):
     """Rows of a CSV (lines starting with # skipped) as dicts with numbers
-    converted where possible."""
-    with open(path, newline="") as fh:
-        lines = [l for l in fh if not l.startswith("#")]
-    rows = []
-    for r in csv.DictReader(lines):
-        out = {}
-        for k, v in r.items():
-            if k is None:
-                continue
-            try:
-                out[k] = float(v)
-            except (TypeError, ValueError):
-                out[k] = v
-        rows.append(out)
-    return rows
+    converted where possible, the columns under their one names (tables
+    with the old names read too)."""
+    return csvio.read_csv(path)
 
 
 # --------------------------------------------------------------------------
@@ -152,7 +122,7 @@ def plot_pressure(pr, path, title="", max_lines=8):
 # --------------------------------------------------------------------------
 # sweep plots
 # --------------------------------------------------------------------------
-def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="flowRate"):
+def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="Q"):
     """alpha x gas velocity with one marker per regime; the annotation
     (steady flow rate) carries a dagger where the flow was not found
     steady (steadyOk false)."""
@@ -177,7 +147,7 @@ def phase_diagram(rows, path, title="", xkey="alpha", ykey="Ugas", annotate="flo
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     if annotate:
         ax.text(1.02, 0.0, "numbers: %s%s" % (
-            "steady Q (kg/s)" if annotate == "flowRate" else annotate,
+            "steady Q (kg/s)" if annotate == "Q" else annotate,
             "\n\u2020 not steady\nwithin the run" if unsteady else ""),
             transform=ax.transAxes, fontsize=7, va="bottom")
     ax.grid(alpha=0.3)
@@ -200,12 +170,12 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
     colors = {"up": "tab:red", "down": "tab:blue"}
     for name, (t, q, u) in paths.items():
         c = colors.get(name, None)
-        ax.plot(t, q, lw=1, color=c, label="flow rate, %s path" % name)
+        ax.plot(t, q, lw=1, color=c, label="Q, %s path" % name)
         ax2.step(t, u, where="post", lw=1, ls="--", color=c, alpha=0.7,
                  label="Ugas, %s path" % name)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("solid mass flow rate (kg/s)")
-    ax2.set_ylabel("gas velocity (m/s)")
+    ax.set_ylabel("solid mass flow rate Q (kg/s)")
+    ax2.set_ylabel("gas velocity Ugas (m/s)")
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()
     ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="best")
@@ -238,8 +208,8 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
                 table.append((name, U, qs[-1], es[-1], int(sel.sum()), tau))
             if us:
                 bx.errorbar(us, qs, yerr=es, fmt="o-", color=colors.get(name), label=name)
-        bx.set_xlabel("gas velocity (m/s)")
-        bx.set_ylabel("plateau mean flow rate (kg/s)")
+        bx.set_xlabel("gas velocity Ugas (m/s)")
+        bx.set_ylabel("plateau mean Q (kg/s)")
         bx.legend(fontsize=8)
         bx.grid(alpha=0.3)
     fig.tight_layout()
@@ -249,15 +219,20 @@ def hysteresis_plot(paths, path, title="", plateaus=None):
 
 
 def sensitivity_table(rows, param, csv_path, md_path, png_path=None,
-                      qkey="flowRate", sekey="flowRateSE"):
+                      qkey="Q", sekey="Q_se", units=None):
+    """Q +- SE, Qstar and the regime versus param (rows with the one names
+    of granularpost.csvio); units: {column: unit} for param when the
+    suite's table does not know it."""
     rows = sorted([r for r in rows if param in r], key=lambda r: r[param])
-    cols = [param, qkey, sekey, "flowRateStar", "regime", "status", "case"]
-    write_csv(csv_path, cols, rows)
-    lines = ["| %s | steady flow rate (kg/s) | dimensionless | regime |" % param,
+    cols = [param, qkey, sekey, "Qstar", "regime", "status", "case"]
+    write_csv(csv_path, cols, rows, units=units)
+    unit = csvio.unit_of(param, units)
+    plabel = param if unit in (None, "-") else "%s (%s)" % (param, unit)
+    lines = ["| %s | Q (kg/s) | Qstar | regime |" % plabel,
              "|---:|---:|---:|:---|"]
     for r in rows:
         q, se = r.get(qkey), r.get(sekey)
-        qs = r.get("flowRateStar", "")
+        qs = r.get("Qstar", "")
         if isinstance(q, float) and math.isfinite(q):
             qtxt = "%.4g ± %.2g" % (q, se if isinstance(se, float) else float("nan"))
         else:
@@ -277,8 +252,8 @@ def sensitivity_table(rows, param, csv_path, md_path, png_path=None,
             if isinstance(r.get(qkey), float):
                 ax.annotate(str(r.get("regime", "")), (r[param], r[qkey]), fontsize=7,
                             textcoords="offset points", xytext=(4, 4))
-        ax.set_xlabel(param)
-        ax.set_ylabel("steady solid flow rate (kg/s)")
+        ax.set_xlabel(plabel)
+        ax.set_ylabel("steady solid flow rate Q (kg/s)")
         ax.grid(alpha=0.3)
         fig.tight_layout()
         fig.savefig(png_path, dpi=120)

@@ -147,10 +147,12 @@ def step_schedule(u0, u1, step, interval, t0, back=True):
 
 def read_schedule_csv(path):
     """Schedule CSV with columns time,Ugas (piecewise constant from each
-    time on).  Returns a function of time."""
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    ts = np.atleast_1d(data["time"])
-    us = np.atleast_1d(data["Ugas"])
+    time on; comment lines, a units line among them, skipped).  Returns a
+    function of time."""
+    from . import csvio
+    rows = csvio.read_csv(path)
+    ts = np.array([float(r["time"]) for r in rows])
+    us = np.array([float(r["Ugas"]) for r in rows])
 
     def u_of_t(tt):
         k = np.searchsorted(ts, tt + 1e-12, side="right") - 1

@@ -22,7 +22,6 @@ when its Allrun returned 0; the runner then also writes the marker file
   from scratch.
 """
 
-import csv
 import datetime
 import itertools
 import os
@@ -36,7 +35,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from . import casecopy, caseio
+from . import casecopy, caseio, csvio
 
 STATUS_FILE = "sweep_status.csv"
 SUITE_ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -122,9 +121,18 @@ class Sweep(object):
     def load_table(self):
         self.table = {}
         if os.path.exists(self.status_path):
-            with open(self.status_path, newline="") as fh:
-                for row in csv.DictReader(fh):
-                    self.table[row["case"]] = row
+            for row in csvio.read_rows(self.status_path, canonical=False):
+                self.table[row["case"]] = row
+
+    def units(self):
+        """{column: unit} of the swept keys, from the template's schema."""
+        if not hasattr(self, "_units"):
+            self._units = csvio.schema_units(os.path.join(self.template,
+                                                          self.params_file + ".schema"))
+            if not self._units:
+                self._units = csvio.schema_units(os.path.join(self.template,
+                                                              "caseParameters.schema"))
+        return self._units
 
     def save_table(self):
         cols = BASE_COLUMNS[:1] + self.keys + BASE_COLUMNS[1:]
@@ -132,13 +140,11 @@ class Sweep(object):
         cols += extra
         names = ([n for n in self.order if n in self.table]
                  + sorted(set(self.table) - set(self.order)))
-        tmp = self.status_path + ".tmp"
-        with open(tmp, "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=cols)
-            w.writeheader()
-            for n in names:
-                w.writerow({c: self.table[n].get(c, "") for c in cols})
-        os.replace(tmp, self.status_path)
+        # written atomically; a key neither the schema nor the suite's
+        # table knows gets the unit '?'
+        csvio.write_csv(self.status_path, cols, [self.table[n] for n in names],
+                        header_comment="sweep status: one row per point of the grid",
+                        units=self.units(), strict=False)
 
     def update(self, name, **kw):
         with self.lock:
@@ -337,27 +343,33 @@ def collected_cases(paths):
     for path in paths:
         if not os.path.exists(path):
             continue
-        with open(path, newline="") as fh:
-            names |= {r["case"] for r in csv.DictReader(fh) if r.get("status") == "done"}
+        names |= {r["case"] for r in csvio.read_rows(path) if r.get("status") == "done"}
     return names
 
 
+RESULT_COLUMNS = ["case", "alpha", "Ugas", "regime", "Q", "Q_se", "Qstar", "Qstar_se",
+                  "tSteady", "status", "wall_time"]
+
+
 def collect(rundir, out_csv=None, post=True, log=print):
-    """Collect each done point's steady flow rate (+SE), dimensionless rate,
-    regime and wall time into ``<rundir>/sweep_results.csv``.  With
+    """Collect each done point's steady flow rate Q (+ its SE Q_se), the
+    dimensionless rate Qstar (+ Qstar_se), regime and wall time into
+    ``<rundir>/sweep_results.csv`` (units on its '# units:' line).  With
     post=True the per-case outputs are (re)computed when missing."""
     import json
     from . import pipeline
     status = os.path.join(rundir, STATUS_FILE)
     if not os.path.exists(status):
         raise FileNotFoundError(status)
-    with open(status, newline="") as fh:
-        rows = list(csv.DictReader(fh))
+    rows = csvio.read_rows(status, canonical=False)
     out_rows = []
+    units = {}
     for r in rows:
         case = os.path.join(rundir, r["case"])
+        if not units:
+            units = csvio.schema_units(os.path.join(case, "caseParameters.schema"))
         rec = dict(r)
-        rec.update(flowRate="", flowRateSE="", flowRateStar="", flowRateStarSE="",
+        rec.update(Q="", Q_se="", Qstar="", Qstar_se="",
                    tSteady="", regime="failed" if r.get("status") == "failed" else "")
         try:
             params = caseio.case_parameters(case)
@@ -377,8 +389,8 @@ def collect(rundir, out_csv=None, post=True, log=print):
                 with open(summ) as fh:
                     s = json.load(fh)
                 ss = s.get("steady_state", {})
-                rec.update(flowRate=ss.get("mean"), flowRateSE=ss.get("se"),
-                           flowRateStar=ss.get("mean_star"), flowRateStarSE=ss.get("se_star"),
+                rec.update(Q=ss.get("mean"), Q_se=ss.get("se"),
+                           Qstar=ss.get("mean_star"), Qstar_se=ss.get("se_star"),
                            tSteady=ss.get("t_steady"), regime=s.get("regime", ""),
                            steadyOk=ss.get("ok"), seBatches=ss.get("n_batches"),
                            tauInt=ss.get("tau_int"))
@@ -387,12 +399,10 @@ def collect(rundir, out_csv=None, post=True, log=print):
                 rec["regime"] = "unknown"
         out_rows.append(rec)
     out_csv = out_csv or os.path.join(rundir, "sweep_results.csv")
-    first = ["case", "alpha", "Ugas", "regime", "flowRate", "flowRateSE", "flowRateStar",
-             "flowRateStarSE", "tSteady", "status", "wall_time"]
+    first = RESULT_COLUMNS
     cols = first + sorted({k for r in out_rows for k in r} - set(first))
-    with open(out_csv, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=cols)
-        w.writeheader()
-        for r in out_rows:
-            w.writerow({c: ("" if r.get(c) is None else r.get(c, "")) for c in cols})
+    # the values as the summaries hold them (every digit: str of a float)
+    csvio.write_csv(out_csv, cols, out_rows, units=units, strict=False,
+                    formatter=lambda v: "" if v is None else (repr(v) if isinstance(v, float)
+                                                              else v))
     return out_csv, out_rows

@@ -30,24 +30,34 @@ kept alongside.
 
 Errors against the reference, per scene (``metrics``):
 
-conveying       steady solid flow rate (relative), concentration profile
-                (relative L2 of phi over the strips), pressure drop inlet to
-                outlet (relative); the combined standard error of the two
-                flow rates is printed as the noise floor of that error.
+conveying       steady solid flow rate Q (QError, relative), concentration
+                profile (profileError, relative L2 of phi over the strips),
+                pressure drop dp inlet to outlet (dpError, relative); the
+                combined standard error of the two flow rates relative to
+                the reference's (QNoise) is the noise floor of QError.
 settling        terminal velocity (relative) and velocity history (largest
                 difference over the common times, relative to the
                 reference's terminal velocity).
 fluidizedBed    mean bed porosity (relative).
+
+Names: the suite's one name per quantity (granularpost.csvio): Q, Q_se, dp,
+QError, ... Archives and tables written before used flowRate, flowRateSE,
+pressureDrop, flowRateError, ...: they are read under the new names.
+
+Archive (``--archive DIR``, tutorials/tradeStudy/results/points/<stage>/):
+``<case>.json`` per finished run (cost, metrics, numerics note) and
+``_stage.json``, the stage's definition (scene, setting, reference, limits,
+every value with its note and status), from which ``rebuild`` writes the
+stage's tables and plot without any run directory.
 """
 
-import csv
 import glob
 import json
 import math
 import os
 import re
 
-from . import caseio, metrics
+from . import caseio, csvio, metrics
 
 SETTINGS = ("demStep", "stiffness", "demPerFluid", "courant", "voidFraction",
             "coupling", "cellSize")
@@ -288,22 +298,28 @@ def conveying_metrics(case):
     the suite's post-processing (results/ of postprocess_case.py)."""
     try:
         _, m = metrics.read(case)
-        return {"flowRate": metrics.value(m, "Q"), "flowRateSE": metrics.value(m, "Q", "se"),
+        return {"Q": metrics.value(m, "Q"), "Q_se": metrics.value(m, "Q", "se"),
                 "profile": metrics.value(m, "phiProfile") or [],
-                "pressureDrop": metrics.value(m, "dp")}
+                "dp": metrics.value(m, "dp")}
     except FileNotFoundError:
         pass
     # runs post-processed before metrics.json existed
     with open(os.path.join(case, "results", "summary.json")) as fh:
         s = json.load(fh)
     ss = s.get("steady_state", {})
-    phi = []
-    with open(os.path.join(case, "results", "concentration_profile.csv")) as fh:
-        rows = [l for l in fh if not l.startswith("#")]
-    for r in csv.DictReader(rows):
-        phi.append(float(r["phi"]))
-    return {"flowRate": ss.get("mean"), "flowRateSE": ss.get("se"),
-            "profile": phi, "pressureDrop": s.get("pressure", {}).get("dp_inlet_outlet")}
+    phi = [float(r["phi"]) for r in
+           csvio.read_rows(os.path.join(case, "results", "concentration_profile.csv"))]
+    return {"Q": ss.get("mean"), "Q_se": ss.get("se"),
+            "profile": phi, "dp": s.get("pressure", {}).get("dp_inlet_outlet")}
+
+
+def canonical_metrics(m):
+    """A run's metrics under the suite's names (archives written before
+    carry flowRate, flowRateSE, pressureDrop)."""
+    out = csvio.canonical_row(m or {})
+    if "history" in out and out["history"] is not None:
+        out["history"] = tuple(out["history"])
+    return out
 
 
 def settling_metrics(case):
@@ -341,22 +357,25 @@ def _rel(a, b):
 
 def errors(scene, m, ref):
     """Errors of metrics m against the reference metrics ref."""
+    m, ref = canonical_metrics(m), canonical_metrics(ref)
     if scene == "conveying":
-        e = {"flowRateError": _rel(m["flowRate"], ref["flowRate"]),
-             "pressureDropError": _rel(m["pressureDrop"], ref["pressureDrop"])}
-        if m["profile"] and len(m["profile"]) == len(ref["profile"]):
-            num = sum((a - b) ** 2 for a, b in zip(m["profile"], ref["profile"]))
-            den = sum(b ** 2 for b in ref["profile"])
+        e = {"QError": _rel(m.get("Q"), ref.get("Q")),
+             "dpError": _rel(m.get("dp"), ref.get("dp"))}
+        mp, rp = m.get("profile") or [], ref.get("profile") or []
+        if mp and len(mp) == len(rp):
+            num = sum((a - b) ** 2 for a, b in zip(mp, rp))
+            den = sum(b ** 2 for b in rp)
             e["profileError"] = math.sqrt(num / den) if den > 0 else None
         else:
             e["profileError"] = None
-        se = [x for x in (m.get("flowRateSE"), ref.get("flowRateSE")) if x is not None]
-        if se and ref["flowRate"]:
-            e["flowRateNoise"] = math.sqrt(sum(x * x for x in se)) / abs(ref["flowRate"])
+        se = [x for x in (m.get("Q_se"), ref.get("Q_se")) if x is not None]
+        if se and ref.get("Q"):
+            e["QNoise"] = math.sqrt(sum(x * x for x in se)) / abs(ref["Q"])
         return e
     if scene == "settling":
-        e = {"terminalVelocityError": _rel(m["terminalVelocity"], ref["terminalVelocity"])}
-        (t, v), (tr, vr) = m["history"], ref["history"]
+        e = {"terminalVelocityError": _rel(m.get("terminalVelocity"),
+                                           ref.get("terminalVelocity"))}
+        (t, v), (tr, vr) = m.get("history") or ([], []), ref.get("history") or ([], [])
         if t and tr and ref["terminalVelocity"]:
             import numpy as np
             lo, hi = max(t[0], tr[0]), min(t[-1], tr[-1])
@@ -369,11 +388,10 @@ def errors(scene, m, ref):
     raise SettingError("unknown scene '%s'; valid scenes: %s" % (scene, ", ".join(SCENES)))
 
 
-ERROR_KEYS = {"conveying": ["flowRateError", "profileError", "pressureDropError",
-                            "flowRateNoise"],
+ERROR_KEYS = {"conveying": ["QError", "profileError", "dpError", "QNoise"],
               "settling": ["terminalVelocityError", "historyError"],
               "fluidizedBed": ["porosityError"]}
-PRIMARY = {"conveying": "flowRateError", "settling": "terminalVelocityError",
+PRIMARY = {"conveying": "QError", "settling": "terminalVelocityError",
            "fluidizedBed": "porosityError"}
 
 
@@ -398,42 +416,128 @@ def cheapest_within(rows, limits, cost="cpu"):
 
 
 # ---------------------------------------------------------------- tables
+# the unit of a setting's values (the tables' value column)
+SETTING_UNITS = {"demStep": "-", "stiffness": "N/m", "demPerFluid": "-", "courant": "-",
+                 "voidFraction": "-", "coupling": "-", "cellSize": "mm"}
+# the figures a table shows next to the errors, and their units
+FIGURES = ("Q", "Q_se", "dp", "terminalVelocity", "porosity")
+STAGE_FILE = "_stage.json"
+LABELS = {"QError": "flow rate Q", "profileError": "concentration profile",
+          "dpError": "pressure drop dp", "terminalVelocityError": "terminal velocity",
+          "historyError": "velocity history", "porosityError": "bed porosity"}
+
+
+def canonical_limits(limits):
+    """{error: fraction} under the suite's names (flowRateError=0.02 is
+    QError=0.02)."""
+    return {csvio.canonical_name(k): v for k, v in limits.items()}
+
+
 def archived(archive, name):
-    """The archived figures of a finished run (see collect), or None."""
+    """The archived figures of a finished run (see collect), or None; the
+    metrics under the suite's names, whatever names the archive used."""
     if not archive:
         return None
     path = os.path.join(archive, name + ".json")
     if not os.path.exists(path):
         return None
     with open(path) as fh:
-        return json.load(fh)
+        rec = json.load(fh)
+    rec["metrics"] = canonical_metrics(rec.get("metrics"))
+    if rec.get("errors"):
+        rec["errors"] = csvio.canonical_row(rec["errors"])
+    return rec
 
 
 def archive_run(archive, name, row, metrics):
-    """Keeps a finished run's cost and metrics in archive/<case>.json (a
-    directory in the repository), so that the study can be finished in
-    another run directory or on another machine without re-running it."""
+    """Keeps a finished run's cost, metrics and numerics note in
+    archive/<case>.json (a directory in the repository), so that the study
+    can be finished in another run directory or on another machine without
+    re-running it, and its tables rebuilt without any run directory."""
     os.makedirs(archive, exist_ok=True)
     rec = {"value": row["value"], "status": "done", "cpu": row.get("cpu"),
            "wall": row.get("wall"), "cpu_is_wall": bool(row.get("cpu_is_wall")),
            "cpu_estimated": int(row.get("cpu_estimated") or 0),
-           "metrics": metrics}
+           "metrics": canonical_metrics(metrics)}
+    if row.get("note"):
+        rec["note"] = row["note"]
     tmp = os.path.join(archive, name + ".json.tmp")
     with open(tmp, "w") as fh:
         json.dump(rec, fh, indent=1)
     os.replace(tmp, os.path.join(archive, name + ".json"))
 
 
+def write_stage(archive, scene, setting, ref, limits, rows):
+    """archive/_stage.json: what the stage's table is made of (scene,
+    setting, reference, limits, and every value in the table's order with
+    its numerics note and status), so that rebuild() redoes the table from
+    the archive alone."""
+    os.makedirs(archive, exist_ok=True)
+    rec = {"scene": scene, "setting": setting, "reference": ref,
+           "limits": canonical_limits(limits),
+           "values": [{"value": r["value"], "case": r["case"], "note": r.get("note", ""),
+                       "status": r.get("status", "missing")} for r in rows]}
+    tmp = os.path.join(archive, STAGE_FILE + ".tmp")
+    with open(tmp, "w") as fh:
+        json.dump(rec, fh, indent=1)
+    os.replace(tmp, os.path.join(archive, STAGE_FILE))
+
+
+def read_stage(archive):
+    """The stage record of an archive (see write_stage), or None."""
+    path = os.path.join(archive, STAGE_FILE)
+    if not os.path.exists(path):
+        return None
+    with open(path) as fh:
+        st = json.load(fh)
+    st["limits"] = canonical_limits(st.get("limits", {}))
+    return st
+
+
+def finish_rows(rows, metrics, scene, ref, limits, recorded=None):
+    """Errors against the reference, the figures, speedup, Pareto front and
+    the cheapest value within the limits, in place. recorded: {value:
+    errors} kept with a point whose inputs to the errors are gone (a run
+    recovered from a table): used as they are."""
+    recorded = recorded or {}
+    if ref not in metrics:
+        return rows
+    for row in rows:
+        m = metrics.get(row["value"])
+        if m is None:
+            continue
+        if row["value"] in recorded:
+            row.update({k: v for k, v in recorded[row["value"]].items()
+                        if k in ERROR_KEYS[scene]})
+        else:
+            row.update(errors(scene, m, metrics[ref]))
+        for k in FIGURES:
+            if k in m:
+                row[k] = m[k]
+    refcpu = next((r["cpu"] for r in rows if r["reference"]), None)
+    for row in rows:
+        if refcpu and row.get("cpu"):
+            row["speedup"] = refcpu / row["cpu"]
+    done = [r for r in rows if r["value"] in metrics]
+    front = pareto(done, err=PRIMARY[scene])
+    best = cheapest_within(done, limits)
+    for row in rows:
+        row["pareto"] = row["value"] in front
+        row["chosen"] = best is not None and row["value"] == best["value"]
+    return rows
+
+
 def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
     """One row per value: status, numerics note, cost, metrics, errors
     against the reference; the cheapest value within the limits and the
     Pareto front flagged. With archive, a finished run's figures are kept
-    there, and a run missing from rundir is taken from there."""
+    there, and a run missing from rundir is taken from there; the stage's
+    definition is written there too (write_stage)."""
+    limits = canonical_limits(limits)
     status = {}
     spath = os.path.join(rundir, "sweep_status.csv")
     if os.path.exists(spath):
-        with open(spath, newline="") as fh:
-            status = {r["case"]: r for r in csv.DictReader(fh)}
+        status = {r["case"]: r for r in csvio.read_rows(spath, canonical=False)}
     from .sweeprun import case_name
     metrics, rows = {}, []
     for v in values:
@@ -466,46 +570,70 @@ def collect(rundir, scene, setting, values, ref, edits, limits, archive=None):
             row.update(status="done", cpu=kept.get("cpu"), wall=kept.get("wall"),
                        cpu_is_wall=kept.get("cpu_is_wall", False),
                        cpu_estimated=kept.get("cpu_estimated", 0))
+            if kept.get("note"):
+                row["note"] = kept["note"]
             metrics[v] = kept["metrics"]
-            if scene == "settling":
-                metrics[v]["history"] = tuple(metrics[v]["history"])
         rows.append(row)
-    if ref in metrics:
-        for row in rows:
-            m = metrics.get(row["value"])
-            if m is None:
-                continue
-            row.update(errors(scene, m, metrics[ref]))
-            for k in ("flowRate", "flowRateSE", "pressureDrop", "terminalVelocity",
-                      "porosity"):
-                if k in m:
-                    row[k] = m[k]
-        refcpu = next((r["cpu"] for r in rows if r["reference"]), None)
-        for row in rows:
-            if refcpu and row.get("cpu"):
-                row["speedup"] = refcpu / row["cpu"]
-        front = pareto([r for r in rows if r["value"] in metrics], err=PRIMARY[scene])
-        best = cheapest_within([r for r in rows if r["value"] in metrics], limits)
-        for row in rows:
-            row["pareto"] = row["value"] in front
-            row["chosen"] = best is not None and row["value"] == best["value"]
+    finish_rows(rows, metrics, scene, ref, limits)
+    if archive:
+        write_stage(archive, scene, setting, ref, limits, rows)
     return rows
+
+
+def collect_archived(archive):
+    """(stage record, rows) of a stage from its archive alone (the stage
+    record and the points), as collect made them; rows finished."""
+    st = read_stage(archive)
+    if st is None:
+        raise FileNotFoundError("%s: no %s (the stage's definition; written by "
+                                "trade_study.py --archive)" % (archive, STAGE_FILE))
+    scene, ref = st["scene"], st["reference"]
+    metrics, recorded, rows = {}, {}, []
+    for item in st["values"]:
+        v = item["value"]
+        row = {"value": v, "case": item["case"], "status": item.get("status", "missing"),
+               "note": item.get("note", ""), "reference": v == ref,
+               "cpu": None, "wall": None, "cpu_estimated": 0}
+        rec = archived(archive, item["case"])
+        if rec is not None and rec.get("status", "done") == "done":
+            row.update(status="done", cpu=rec.get("cpu"), wall=rec.get("wall"),
+                       cpu_is_wall=rec.get("cpu_is_wall", False),
+                       cpu_estimated=rec.get("cpu_estimated", 0))
+            metrics[v] = rec["metrics"]
+            if rec.get("errors") and rec.get("reference", ref) == ref:
+                recorded[v] = rec["errors"]
+        rows.append(row)
+    finish_rows(rows, metrics, scene, ref, st["limits"], recorded)
+    return st, rows
+
+
+def rebuild(archive, outdir, name=None):
+    """Writes <outdir>/<name>_trade_<setting>.{csv,md,png} (name: the
+    archive's directory name, the stage) from the archive alone."""
+    st, rows = collect_archived(archive)
+    name = name or os.path.basename(os.path.normpath(archive))
+    base = os.path.join(outdir, "%s_trade_%s" % (name, st["setting"]))
+    return write_outputs(None, st["scene"], st["setting"], rows, st["reference"],
+                         st["limits"], base=base, stage=name)
 
 
 def _f(x, fmt="%.4g"):
     return "" if x is None else (fmt % x if isinstance(x, float) else str(x))
 
 
-def write_outputs(rundir, scene, setting, rows, ref, limits):
+def write_outputs(rundir, scene, setting, rows, ref, limits, base=None, stage=None):
+    """trade_<setting>.{csv,md,png} in rundir (or base.{csv,md,png});
+    stage names the stage in the plot's title."""
+    limits = canonical_limits(limits)
     keys = ["value", "note", "status", "cpu", "wall", "speedup"] + \
-        [k for k in ("flowRate", "flowRateSE", "pressureDrop", "terminalVelocity", "porosity")
-         if any(k in r for r in rows)] + ERROR_KEYS[scene] + ["pareto", "chosen"]
-    base = os.path.join(rundir, "trade_" + setting)
-    with open(base + ".csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(keys)
-        for r in rows:
-            w.writerow([_f(r.get(k), "%.6g") for k in keys])
+        [k for k in FIGURES if any(k in r for r in rows)] + ERROR_KEYS[scene] + \
+        ["pareto", "chosen"]
+    base = base or os.path.join(rundir, "trade_" + setting)
+    csvio.write_csv(base + ".csv", keys,
+                    [[_f(r.get(k), "%.6g") for k in keys] for r in rows],
+                    header_comment="trade study: %s (%s scene), reference %s; errors are "
+                    "fractions of the reference's figure" % (setting, scene, ref),
+                    units={"value": SETTING_UNITS.get(setting, "-")})
     lim = ", ".join("%s <= %g %%" % (k, 100 * v) for k, v in limits.items())
     lines = ["# Trade study: %s (%s scene), reference %s" % (setting, scene, ref), "",
              "Cost: CPU s of the coupled loop%s. Errors relative to the reference run. "
@@ -542,11 +670,12 @@ def write_outputs(rundir, scene, setting, rows, ref, limits):
             xs = [r["cpu"] for r in pts if r.get(k) is not None]
             ys = [max(100 * r[k], 1e-3) for r in pts if r.get(k) is not None]
             if xs:
-                ax.scatter(xs, ys, marker=mk, label=k)
+                ax.scatter(xs, ys, marker=mk, label=LABELS.get(k, k))
         front = sorted((r["cpu"], max(100 * r[PRIMARY[scene]], 1e-3)) for r in pts
                        if r.get("pareto"))
         if front:
-            ax.plot(*zip(*front), "k--", lw=0.8, label="Pareto front (%s)" % PRIMARY[scene])
+            ax.plot(*zip(*front), "k--", lw=0.8,
+                    label="Pareto front (%s)" % LABELS.get(PRIMARY[scene], PRIMARY[scene]))
         for r in pts:
             ax.annotate(r["value"], (r["cpu"], max(100 * r[PRIMARY[scene]], 1e-3)),
                         textcoords="offset points", xytext=(4, 4), fontsize=8)
@@ -554,9 +683,17 @@ def write_outputs(rundir, scene, setting, rows, ref, limits):
             ax.axhline(100 * v, color="grey", lw=0.6, ls=":")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        # costs often span less than a decade: ticks at 1, 2, 5 x 10^k
+        from matplotlib import ticker
+        ax.xaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda x, _: "%g" % x))
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
         ax.set_xlabel("cost: CPU s of the coupled run")
-        ax.set_ylabel("error against reference (%)")
-        ax.set_title("%s: %s (ref %s)" % (scene, setting, ref), fontsize=10)
+        ax.set_ylabel("relative error against the reference (%)")
+        unit = SETTING_UNITS.get(setting, "-")
+        ax.set_title("%s%s scene: %s%s (reference %s)" % (
+            "stage %s, " % stage if stage else "", scene, setting,
+            "" if unit == "-" else " (%s)" % unit, ref), fontsize=10)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(base + ".png", dpi=120)

@@ -9,6 +9,7 @@ import subprocess
 import time
 
 from tests.post import _util
+from granularpost import csvio
 
 SWEEP = os.path.join(_util.TOOLS, "sweep.py")
 
@@ -77,8 +78,14 @@ class SweepTest(_util.TmpDirCase):
                               timeout=120)
 
     def status(self):
-        with open(os.path.join(self.rundir, "sweep_status.csv"), newline="") as fh:
-            return {r["case"]: r for r in csv.DictReader(fh)}
+        path = os.path.join(self.rundir, "sweep_status.csv")
+        # every column has its unit (the template has no schema: the
+        # suite's table gives the swept keys' units)
+        units = csvio.read_units(path)
+        self.assertEqual(set(units), set(csvio.read_columns(path)))
+        self.assertEqual((units["wall_time"], units["start"], units["status"]),
+                         ("s", "UTC", "-"))
+        return {r["case"]: r for r in csvio.read_rows(path, canonical=False)}
 
     def log_entries(self, kind="start"):
         if not os.path.exists(self.log):
@@ -131,9 +138,8 @@ class SweepTest(_util.TmpDirCase):
         # simulate a crash: one point left 'running' (killed without notice,
         # so no wall time recorded), another lost its marker
         path = os.path.join(self.rundir, "sweep_status.csv")
-        with open(path, newline="") as fh:
-            rows = list(csv.DictReader(fh))
-            cols = list(rows[0].keys())
+        rows = csvio.read_rows(path, canonical=False)
+        cols = list(rows[0].keys())
         for r in rows:
             if r["case"] == "nParticles1000_Ugas14":
                 r["status"] = "running"
@@ -265,14 +271,27 @@ class SweepTest(_util.TmpDirCase):
         r = self.sweep("--post", sets=("nParticles=100,200", "Ugas=10"), env=env)
         self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
         res = os.path.join(self.rundir, "sweep_results.csv")
-        with open(res, newline="") as fh:
-            rows = {x["case"]: x for x in csv.DictReader(fh)}
+        rows = {x["case"]: x for x in csvio.read_rows(res, canonical=False)}
+        self.assertEqual(csvio.read_columns(res, canonical=False)[:11], [
+            "case", "alpha", "Ugas", "regime", "Q", "Q_se", "Qstar", "Qstar_se", "tSteady",
+            "status", "wall_time"])
+        units = csvio.read_units(res)
+        self.assertEqual(set(units), set(csvio.read_columns(res)))
+        self.assertEqual((units["Q"], units["Q_se"], units["Qstar"], units["Ugas"]),
+                         ("kg/s", "kg/s", "-", "m/s"))
+        self.assertNotIn("?", units.values())
         self.assertEqual(len(rows), 2)
         for n in (100, 200):
             row = rows["nParticles%d_Ugas10" % n]
             # particles move at half the gas velocity: Q* = 0.5 (noise 0.01)
-            self.assertAlmostEqual(float(row["flowRateStar"]), 0.5, delta=0.01)
-            self.assertGreater(float(row["flowRateSE"]), 0.0)
+            self.assertAlmostEqual(float(row["Qstar"]), 0.5, delta=0.01)
+            self.assertGreater(float(row["Q_se"]), 0.0)
+            # Q = Qstar N m Ugas / L (SPEC's particles, the 1 m pipe)
+            from granularpost import caseio
+            g = caseio.Geometry(caseio.DEFAULT_PARAMETERS)
+            m = 1123.0 * 3.141592653589793 / 6 * g.d ** 3
+            self.assertAlmostEqual(float(row["Q"]), float(row["Qstar"]) * n * m * 10.0 / g.L,
+                                   delta=1e-3 * float(row["Q"]))
             self.assertEqual(row["regime"], "dispersed")
             self.assertAlmostEqual(float(row["alpha"]), 0.08 * n / 500.0, delta=2e-4)
             self.assertGreater(float(row["wall_time"]), 0.0)

@@ -10,11 +10,12 @@ import subprocess
 import numpy as np
 
 from tests.post import _util
-from granularpost import caseio, synthetic as S
+from granularpost import caseio, csvio, synthetic as S
 
 SCRIPTS = ["postprocess_case.py", "concentration_profile.py", "flow_rate.py",
            "pressure_profile.py", "classify_regime.py", "phase_diagram.py",
-           "hysteresis_plot.py", "sensitivity_table.py", "sweep.py", "contact_sheet.py"]
+           "hysteresis_plot.py", "sensitivity_table.py", "sweep.py", "contact_sheet.py",
+           "trade_study.py", "compare_tables.py"]
 
 
 def run(script, *args):
@@ -92,6 +93,16 @@ class TestPostprocessCase(_util.TmpDirCase):
             rows = [r for r in csv.DictReader(l for l in fh if not l.startswith("#"))]
         self.assertEqual(len(rows), 201)
         self.assertAlmostEqual(float(rows[-1]["Ugas"]), 14.0)
+        # every per-case table gives every column's unit
+        for f, want in (("flow_rate.csv", {"time": "s", "Q": "kg/s", "Qstar": "-",
+                                           "Qref": "kg/s", "vmean": "m/s", "Ugas": "m/s"}),
+                        ("concentration_profile.csv", {"x": "m", "phi": "-", "vaxial": "m/s"}),
+                        ("pressure_along_pipe.csv", {"x": "m", "p_mean": "Pa", "p_t1": "Pa"})):
+            units = csvio.read_units(os.path.join(res, f))
+            self.assertEqual(set(units), set(csvio.read_columns(os.path.join(res, f))), f)
+            self.assertNotIn("?", units.values(), f)
+            for k, u in want.items():
+                self.assertEqual(units[k], u, (f, k))
 
     def test_single_step_scripts(self):
         case = os.path.join(self.tmp, "vert")
@@ -152,16 +163,22 @@ class TestSweepTables(_util.TmpDirCase):
         r = run("hysteresis_plot.py", case, "--t0", 1.0, "-o", out)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertGreater(os.path.getsize(out), 10000)
-        with open(os.path.join(self.tmp, "h_plateaus.csv")) as fh:
+        plateaus = os.path.join(self.tmp, "h_plateaus.csv")
+        with open(plateaus) as fh:
             rows = [r for r in csv.DictReader(l for l in fh if not l.startswith("#"))]
+        self.assertEqual(csvio.read_units(plateaus),
+                         {"path": "-", "Ugas": "m/s", "Q": "kg/s", "Q_se": "kg/s", "n": "-",
+                          "tau_int": "samples"})
         self.assertEqual([r["path"] for r in rows].count("up"), 9)
         self.assertEqual([r["path"] for r in rows].count("down"), 8)
         m = frames[0].mass()[0]
         for row in rows:
             q = 100 * m * 0.5 * float(row["Ugas"]) / g.L
-            self.assertAlmostEqual(float(row["Q_mean"]), q, delta=q * 1e-6)
+            self.assertAlmostEqual(float(row["Q"]), q, delta=q * 1e-6)
 
     def test_sensitivity_table(self):
+        # a table with the old column names (flowRate, ...): read under the
+        # suite's names (Q, Q_se, Qstar)
         tab = os.path.join(self.tmp, "res.csv")
         with open(tab, "w") as fh:
             fh.write("case,friction,flowRate,flowRateSE,flowRateStar,regime,status\n"
@@ -177,9 +194,16 @@ class TestSweepTables(_util.TmpDirCase):
         self.assertTrue(md[2].startswith("| 0.3 | 0.03 ± 0.002 | 0.3 | dispersed |"), md[2])
         self.assertIn("| 0.8 |", md[4])
         self.assertIn("plug", md[4])
-        with open(os.path.join(self.tmp, "sens.csv")) as fh:
-            rows = list(csv.DictReader(fh))
+        sens = os.path.join(self.tmp, "sens.csv")
+        rows = csvio.read_rows(sens, canonical=False)
         self.assertEqual([r["friction"] for r in rows], ["0.3", "0.5", "0.8"])
+        self.assertEqual([r["Q"] for r in rows], ["0.03", "0.02", "0.01"])
+        self.assertEqual([r["Q_se"] for r in rows], ["0.002", "0.0015", "0.001"])
+        self.assertEqual([r["Qstar"] for r in rows], ["0.3", "0.2", "0.1"])
+        self.assertEqual(csvio.read_units(sens),
+                         {"friction": "-", "Q": "kg/s", "Q_se": "kg/s", "Qstar": "-",
+                          "regime": "-", "status": "-", "case": "-"})
+        self.assertEqual(md[0], "| friction | Q (kg/s) | Qstar | regime |")
         self.assertTrue(os.path.exists(os.path.join(self.tmp, "sens.png")))
 
     def test_phase_diagram_from_nparticles(self):

@@ -2,14 +2,14 @@
 calculations), errors against the reference, Pareto front and the cheapest
 value within limits, and the whole command on a fake case whose 'solver'
 has a known error law and cost."""
-import csv
+import json
 import math
 import os
 import stat
 import subprocess
 
 from tests.post import _util
-from granularpost import tradestudy as T
+from granularpost import csvio, tradestudy as T
 
 TRADE = os.path.join(_util.TOOLS, "trade_study.py")
 PARAMS = {"d": 2.8e-3, "rhoP": 1123.0, "kn": 5000.0, "dtFluid": 1e-4, "nDem": 20,
@@ -98,22 +98,27 @@ class EditsTest(_util.TmpDirCase):
 
 class ErrorsTest(_util.TmpDirCase):
     def test_conveying_errors(self):
-        ref = {"flowRate": 2.0, "flowRateSE": 0.03, "profile": [1.0, 2.0], "pressureDrop": 100}
-        m = {"flowRate": 2.1, "flowRateSE": 0.04, "profile": [1.0, 2.5], "pressureDrop": 90}
+        ref = {"Q": 2.0, "Q_se": 0.03, "profile": [1.0, 2.0], "dp": 100}
+        m = {"Q": 2.1, "Q_se": 0.04, "profile": [1.0, 2.5], "dp": 90}
         e = T.errors("conveying", m, ref)
-        self.assertAlmostEqual(e["flowRateError"], 0.05)
+        self.assertEqual(sorted(e), ["QError", "QNoise", "dpError", "profileError"])
+        self.assertAlmostEqual(e["QError"], 0.05)
         self.assertAlmostEqual(e["profileError"], 0.5 / math.sqrt(5))
-        self.assertAlmostEqual(e["pressureDropError"], 0.1)
-        self.assertAlmostEqual(e["flowRateNoise"], 0.05 / 2.0)
+        self.assertAlmostEqual(e["dpError"], 0.1)
+        self.assertAlmostEqual(e["QNoise"], 0.05 / 2.0)
+        # the metrics of archives written before (flowRate, flowRateSE,
+        # pressureDrop) give the same errors
+        old = {"flowRate": 2.0, "flowRateSE": 0.03, "profile": [1.0, 2.0], "pressureDrop": 100}
+        self.assertEqual(T.errors("conveying", m, old), e)
 
     def test_pareto_and_choice(self):
-        rows = [{"value": "a", "cpu": 10, "flowRateError": 0.10, "profileError": 0.01},
-                {"value": "b", "cpu": 20, "flowRateError": 0.01, "profileError": 0.01},
-                {"value": "c", "cpu": 30, "flowRateError": 0.02, "profileError": 0.01},
-                {"value": "d", "cpu": 40, "flowRateError": 0.0, "profileError": 0.0}]
-        self.assertEqual(T.pareto(rows, err="flowRateError"), ["a", "b", "d"])
-        self.assertEqual(T.cheapest_within(rows, {"flowRateError": 0.02})["value"], "b")
-        self.assertIsNone(T.cheapest_within(rows, {"flowRateError": -1}))
+        rows = [{"value": "a", "cpu": 10, "QError": 0.10, "profileError": 0.01},
+                {"value": "b", "cpu": 20, "QError": 0.01, "profileError": 0.01},
+                {"value": "c", "cpu": 30, "QError": 0.02, "profileError": 0.01},
+                {"value": "d", "cpu": 40, "QError": 0.0, "profileError": 0.0}]
+        self.assertEqual(T.pareto(rows, err="QError"), ["a", "b", "d"])
+        self.assertEqual(T.cheapest_within(rows, {"QError": 0.02})["value"], "b")
+        self.assertIsNone(T.cheapest_within(rows, {"QError": -1}))
 
 
 class CostTest(_util.TmpDirCase):
@@ -199,14 +204,22 @@ class CommandTest(_util.TmpDirCase):
                "demPerFluid", "--values", "2,5,10,50", "--run-dir", rd, "-j", "2"]
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        with open(os.path.join(rd, "trade_demPerFluid.csv"), newline="") as fh:
-            rows = {x["value"]: x for x in csv.DictReader(fh)}
+        table = os.path.join(rd, "trade_demPerFluid.csv")
+        rows = {x["value"]: x for x in csvio.read_rows(table, canonical=False)}
+        self.assertEqual(csvio.read_columns(table, canonical=False), [
+            "value", "note", "status", "cpu", "wall", "speedup", "Q", "Q_se", "dp", "QError",
+            "profileError", "dpError", "QNoise", "pareto", "chosen"])
+        units = csvio.read_units(table)
+        self.assertEqual(set(units), set(csvio.read_columns(table)))
+        self.assertEqual((units["value"], units["cpu"], units["Q"], units["dp"],
+                          units["QError"]), ("-", "s", "kg/s", "Pa", "-"))
         # reference = finest = 2 DEM steps per fluid step
         qref = 1 + 1 / 4.0
         for n in (2, 5, 10, 50):
             row = rows[str(n)]
             self.assertAlmostEqual(float(row["cpu"]), 2 * n)
-            self.assertAlmostEqual(float(row["flowRateError"]),
+            self.assertAlmostEqual(float(row["Q"]), 1 + 1.0 / n ** 2, places=5)
+            self.assertAlmostEqual(float(row["QError"]),
                                    abs(1 + 1.0 / n ** 2 - qref) / qref, places=6)
             pe = abs((1 + 0.5 / n) - 1.25) / 1.25
             self.assertAlmostEqual(float(row["profileError"]), pe, places=6)
@@ -216,6 +229,8 @@ class CommandTest(_util.TmpDirCase):
         self.assertTrue(os.path.exists(os.path.join(rd, "trade_demPerFluid.png")))
         md = open(os.path.join(rd, "trade_demPerFluid.md")).read()
         self.assertIn("| 2 (ref) |", md)
+        self.assertIn("| Q err % | profile err % | dp err % | Q noise % |", md)
+        self.assertIn("with QError <= 2 %, profileError <= 5 %", md)
         # a re-run resumes: nothing is run again, the tables are the same
         r2 = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         self.assertEqual(r2.returncode, 0, r2.stderr)
@@ -235,21 +250,71 @@ class CommandTest(_util.TmpDirCase):
         first = os.path.join(self.tmp, "runs1")
         r = run(first, "2,10")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertEqual(sorted(os.listdir(arch)), ["demPerFluid10.json", "demPerFluid2.json"])
+        self.assertEqual(sorted(os.listdir(arch)),
+                         ["_stage.json", "demPerFluid10.json", "demPerFluid2.json"])
         second = os.path.join(self.tmp, "runs2")
         r = run(second, "2,5,10,50")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertIn("2 collected earlier (skipped)", r.stdout + r.stderr)
         self.assertEqual(sorted(d for d in os.listdir(second) if d.startswith("demPerFluid")),
                          ["demPerFluid5", "demPerFluid50"])
-        with open(os.path.join(second, "trade_demPerFluid.csv"), newline="") as fh:
-            rows = {x["value"]: x for x in csv.DictReader(fh)}
+        table = os.path.join(second, "trade_demPerFluid.csv")
+        rows = {x["value"]: x for x in csvio.read_rows(table)}
         qref = 1 + 1 / 4.0
         for n in (2, 5, 10, 50):
             self.assertEqual(rows[str(n)]["status"], "done")
             self.assertAlmostEqual(float(rows[str(n)]["cpu"]), 2 * n)
-            self.assertAlmostEqual(float(rows[str(n)]["flowRateError"]),
+            self.assertAlmostEqual(float(rows[str(n)]["QError"]),
                                    abs(1 + 1.0 / n ** 2 - qref) / qref, places=6)
+        # the stage's definition is archived: its tables are rebuilt from the
+        # archive alone, the same as the run directory's, with both run
+        # directories gone
+        st = T.read_stage(arch)
+        self.assertEqual((st["scene"], st["setting"], st["reference"]),
+                         ("conveying", "demPerFluid", "2"))
+        self.assertEqual([v["value"] for v in st["values"]], ["2", "5", "10", "50"])
+        self.assertEqual(st["limits"], {"QError": 0.02, "profileError": 0.05})
+        import shutil
+        for d in (first, second + "_copy"):
+            shutil.rmtree(d, ignore_errors=True)
+        shutil.copytree(second, second + "_copy")
+        shutil.rmtree(second)
+        out = os.path.join(self.tmp, "rebuilt")
+        files = T.rebuild(arch, out, "fake")
+        self.assertEqual(os.path.basename(files["csv"]), "fake_trade_demPerFluid.csv")
+        for ext in ("csv", "md"):
+            with open(files[ext]) as fh, \
+                    open(os.path.join(second + "_copy", "trade_demPerFluid." + ext)) as ref:
+                self.assertEqual(fh.read(), ref.read(), ext)
+        self.assertTrue(os.path.exists(files["png"]))
+
+    def test_old_archive_names(self):
+        # points archived before the names changed (flowRate, flowRateSE,
+        # pressureDrop; no numerics note) rebuild under the new ones
+        arch = os.path.join(self.tmp, "points", "old")
+        os.makedirs(arch)
+        for v, q in (("2", 1.0), ("10", 1.05)):
+            with open(os.path.join(arch, "demPerFluid%s.json" % v), "w") as fh:
+                json.dump({"value": v, "status": "done", "cpu": 10.0 / float(v), "wall": 1.0,
+                           "cpu_is_wall": False,
+                           "metrics": {"flowRate": q, "flowRateSE": 0.01,
+                                       "profile": [0.1, 0.2], "pressureDrop": 100.0}}, fh)
+        with open(os.path.join(arch, "_stage.json"), "w") as fh:
+            json.dump({"scene": "conveying", "setting": "demPerFluid", "reference": "2",
+                       "limits": {"flowRateError": 0.02, "profileError": 0.05},
+                       "values": [{"value": v, "case": "demPerFluid" + v, "note": "n" + v,
+                                   "status": "done"} for v in ("2", "10")] +
+                       [{"value": "40", "case": "demPerFluid40", "note": "n40",
+                         "status": "failed"}]}, fh)
+        st, rows = T.collect_archived(arch)
+        self.assertEqual(st["limits"], {"QError": 0.02, "profileError": 0.05})
+        by = {r["value"]: r for r in rows}
+        self.assertEqual(by["10"]["Q"], 1.05)
+        self.assertAlmostEqual(by["10"]["QError"], 0.05)
+        self.assertAlmostEqual(by["10"]["speedup"], 5.0)
+        self.assertEqual((by["40"]["status"], by["40"]["note"]), ("failed", "n40"))
+        self.assertNotIn("QError", by["40"])
+        self.assertTrue(by["2"]["chosen"])
 
     def test_bad_setting_value(self):
         tpl = os.path.join(self.tmp, "tpl")

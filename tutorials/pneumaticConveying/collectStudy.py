@@ -6,8 +6,20 @@ of a few runs. Stages that have not run are reported and skipped; points
 already in OUTDIR's tables and missing from RUNDIR are kept, so a study
 can be finished over several run directories.
 
-Usage: collectStudy.py RUNDIR OUTDIR"""
-import csv
+With --from-results INDIR (runStudy.sh figures) no run directory is read:
+every table and plot that the committed tables hold enough for is rebuilt
+from INDIR's tables into OUTDIR (the sweep tables, phase diagrams,
+sensitivity tables and plots, runs.csv, summary.md); the tables computed
+from data that is not committed (hysteresis_plateaus.csv from the
+hysteresis run's series, rolling_friction_effect.csv from the sweep without
+rolling resistance) are re-written with the suite's names and units, values
+as they are; hysteresis.png and contact_sheets/ need the runs themselves.
+
+Every CSV carries its units on a '# units:' line and the suite's names (Q,
+Q_se, Qstar, Qstar_se; tables with the older names are read too).
+
+Usage: collectStudy.py RUNDIR OUTDIR
+       collectStudy.py --from-results INDIR OUTDIR"""
 import math
 import os
 import shutil
@@ -17,23 +29,32 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "tools")
 PY = sys.executable
-from granularpost import sweeprun
+from granularpost import csvio, sweeprun
+
+STAGES = ("vertical", "horizontal", "friction", "restitution", "hysteresis", "timestep")
+# the units of the family's caseParameters keys (swept and recorded columns)
+UNITS = csvio.schema_units(os.path.join(HERE, "caseParameters.schema"))
+# rebuilt only from the runs: with --from-results, re-written (names, units)
+KEPT_TABLES = ("hysteresis_plateaus.csv", "rolling_friction_effect.csv")
 
 
 def rows_of(path):
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
+    """Rows (strings) under the suite's names, comment lines skipped."""
+    return csvio.read_rows(path)
 
 
-def write_rows(path, rows):
+def write_rows(path, rows, header_comment=None):
+    """Rows as they are (strings keep their digits), the columns in their
+    first appearance's order, a '# units:' line."""
     cols = []
     for r in rows:
         cols += [k for k in r if k not in cols]
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=cols)
-        w.writeheader()
-        for r in rows:
-            w.writerow({c: r.get(c, "") for c in cols})
+    unknown = [c for c in cols if csvio.unit_of(c, UNITS) is None]
+    if unknown:
+        print("collectStudy: %s: no unit known for %s (written as ?)"
+              % (os.path.basename(path), ", ".join(unknown)))
+    csvio.write_csv(path, cols, rows, header_comment=header_comment, units=UNITS,
+                    strict=False, formatter=lambda v: v)
 
 
 def tool(name, *args):
@@ -58,8 +79,9 @@ def write_summary(out, table):
     time, then the sensitivity tables."""
     lines = ["# Conveying study: results", "",
              "Regenerate: `tutorials/pneumaticConveying/runStudy.sh` (all stages) or",
-             "`runStudy.sh <stage> ... post`. Q: steady solid flow rate through the",
-             "cross-section (kg/s) with its standard error; Q*: Q divided by the",
+             "`runStudy.sh <stage> ... post`; from the committed tables alone:",
+             "`runStudy.sh figures`. Q: steady solid flow rate through the",
+             "cross-section (kg/s) with its standard error Q_se; Qstar: Q divided by the",
              "rate if every particle moved at the gas inlet velocity; t_s: time to",
              "steady state (s, from the start, settling included); wall: the run's",
              "wall time (s, shared with a second run on this 2-core machine).",
@@ -72,8 +94,8 @@ def write_summary(out, table):
              "mid-run, the flow may still drift (Q is then the mean of the second half).", ""]
     for stage, rows in table.items():
         lines += ["## %s" % stage, "",
-                  "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | SE | nb | tau "
-                  "| steady | Q* | t_s (s) | wall (s) |",
+                  "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | Q_se (kg/s) | nb "
+                  "| tau | steady | Qstar | t_s (s) | wall (s) |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in sorted(rows, key=lambda r: (float(r.get("nParticles", 0) or 0),
                                              float(r.get("Ugas", 0) or 0), r["case"])):
@@ -81,10 +103,10 @@ def write_summary(out, table):
             lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
                          % (r["case"], r.get("alpha", ""), r.get("Ugas", ""),
                             r.get("friction", ""), r.get("restitution", ""),
-                            r.get("regime", ""), _f(r.get("flowRate"), "%.4g"),
-                            _f(r.get("flowRateSE"), "%.2g"), r.get("seBatches") or "20*",
+                            r.get("regime", ""), _f(r.get("Q"), "%.4g"),
+                            _f(r.get("Q_se"), "%.2g"), r.get("seBatches") or "20*",
                             _f(r.get("tauInt"), "%.0f"), ok,
-                            _f(r.get("flowRateStar"), "%.3f"), _f(r.get("tSteady"), "%.2f"),
+                            _f(r.get("Qstar"), "%.3f"), _f(r.get("tSteady"), "%.2f"),
                             _f(r.get("wall_time"), "%.0f")))
         lines.append("")
     for par in ("friction", "restitution"):
@@ -99,8 +121,8 @@ def rolling_effect(rundir, out, with_rolling):
     """Effect of the rolling resistance (SPEC mu_r = 5e-5 m): the vertical
     sweep without it (runs/vertical_noRolling, the first sweep, before the
     tutorials applied fix rolling/cdt) against the sweep with it, point by
-    point: steady flow rate, the difference in units of the combined SE,
-    regime."""
+    point: steady flow rate, its change (QChange, %) and the change in units
+    of the combined SE (QChange_in_se), regime."""
     src = os.path.join(rundir, "vertical_noRolling")
     if not os.path.exists(os.path.join(src, sweeprun.STATUS_FILE)):
         return
@@ -113,36 +135,39 @@ def rolling_effect(rundir, out, with_rolling):
         if w is None or r.get("status") != "done":
             continue
         try:
-            q1, s1 = float(r["flowRate"]), float(r["flowRateSE"])
-            q0, s0 = float(w["flowRate"]), float(w["flowRateSE"])
+            q1, s1 = float(r["Q"]), float(r["Q_se"])
+            q0, s0 = float(w["Q"]), float(w["Q_se"])
         except (KeyError, ValueError):
             continue
         rows.append({"case": r["case"], "alpha": r.get("alpha", ""), "Ugas": r.get("Ugas", ""),
-                     "Q_noRolling": "%.5g" % q0, "SE_noRolling": "%.2g" % s0,
-                     "Q_rolling": "%.5g" % q1, "SE_rolling": "%.2g" % s1,
-                     "change_percent": "%.2f" % (100 * (q1 - q0) / q0),
-                     "change_in_SE": "%.1f" % ((q1 - q0) / math.hypot(s0, s1)),
+                     "Q_noRolling": "%.5g" % q0, "Q_se_noRolling": "%.2g" % s0,
+                     "Q_rolling": "%.5g" % q1, "Q_se_rolling": "%.2g" % s1,
+                     "QChange": "%.2f" % (100 * (q1 - q0) / q0),
+                     "QChange_in_se": "%.1f" % ((q1 - q0) / math.hypot(s0, s1)),
                      "regime_noRolling": w.get("regime", ""), "regime_rolling": r.get("regime", "")})
     if rows:
         write_rows(os.path.join(out, "rolling_friction_effect.csv"), rows)
 
 
-def main(rundir, out):
+def main(rundir, out, indir=None):
+    """rundir None: the tables of indir alone (--from-results)."""
+    indir = indir or out
     os.makedirs(out, exist_ok=True)
     table = {}
-    for stage in ("vertical", "horizontal", "friction", "restitution", "hysteresis", "timestep"):
-        src = os.path.join(rundir, stage, "sweep_results.csv")
-        if os.path.exists(os.path.join(rundir, stage, sweeprun.STATUS_FILE)):
-            # fresh from the status table: a sweep still running has no
-            # up-to-date results file of its own
-            sweeprun.collect(os.path.join(rundir, stage), log=lambda *a: None)
-        # points still pending or running are left out until they finish
+    for stage in STAGES:
         rows = []
-        if os.path.exists(src):
-            rows = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
+        if rundir:
+            src = os.path.join(rundir, stage, "sweep_results.csv")
+            if os.path.exists(os.path.join(rundir, stage, sweeprun.STATUS_FILE)):
+                # fresh from the status table: a sweep still running has no
+                # up-to-date results file of its own
+                sweeprun.collect(os.path.join(rundir, stage), log=lambda *a: None)
+            # points still pending or running are left out until they finish
+            if os.path.exists(src):
+                rows = [r for r in rows_of(src) if r.get("status") in ("done", "failed")]
         # points collected earlier (another run directory or machine) stay
         # until this run directory has them too
-        kept = os.path.join(out, "%s_sweep.csv" % stage)
+        kept = os.path.join(indir, "%s_sweep.csv" % stage)
         if os.path.exists(kept):
             have = {r["case"] for r in rows}
             rows += [r for r in rows_of(kept)
@@ -156,7 +181,8 @@ def main(rundir, out):
         if fam in table:
             tool("phase_diagram.py", os.path.join(out, "%s_sweep.csv" % fam),
                  "-o", os.path.join(out, "%s_phase_diagram.png" % fam),
-                 "--title", "%s pipe: regimes (SPEC 7 %s)" % (fam, "A" if fam == "vertical" else "B"))
+                 "--title", "%s pipe: flow regimes (doc/physics.md section 7 %s)"
+                 % (fam, "A" if fam == "vertical" else "B"))
     # sensitivity: the swept points plus the base point of the vertical
     # sweep (1000 particles, 14 m/s, friction 0.3, restitution 0.9)
     base = [r for r in table.get("vertical", [])
@@ -169,21 +195,35 @@ def main(rundir, out):
             tool("sensitivity_table.py", path, "--param", par,
                  "-o", os.path.join(out, "sensitivity_%s" % par))
     case = os.path.join(rundir, "hysteresis", table["hysteresis"][0]["case"]) \
-        if "hysteresis" in table else ""
+        if rundir and "hysteresis" in table else ""
     if case and os.path.isdir(case):
         tool("hysteresis_plot.py", case, "-o", os.path.join(out, "hysteresis.png"))
+    elif "hysteresis" in table:
+        print("collectStudy: hysteresis.png and its plateau table need the hysteresis run's "
+              "series (%s), not committed: %s" % (
+                  table["hysteresis"][0]["case"],
+                  "not rebuilt" if rundir else "the plateau table re-written (names, units)"))
     # per-run cost and steady state
     runs = []
     for stage, rows in table.items():
         for r in rows:
             runs.append({"stage": stage, "case": r["case"], "status": r.get("status", ""),
-                         "wall_time_s": r.get("wall_time", ""), "tSteady_s": r.get("tSteady", ""),
-                         "flowRate_kg_s": r.get("flowRate", ""), "flowRateSE": r.get("flowRateSE", ""),
+                         "wall_time": r.get("wall_time", ""), "tSteady": r.get("tSteady", ""),
+                         "Q": r.get("Q", ""), "Q_se": r.get("Q_se", ""),
                          "regime": r.get("regime", "")})
     if runs:
         write_rows(os.path.join(out, "runs.csv"), runs)
     write_summary(out, table)
-    rolling_effect(rundir, out, table.get("vertical", []))
+    if rundir:
+        rolling_effect(rundir, out, table.get("vertical", []))
+    else:
+        for f in KEPT_TABLES:
+            src = os.path.join(indir, f)
+            if os.path.exists(src):
+                csvio.reheader(src, os.path.join(out, f), units=UNITS)
+                print("collectStudy: %s: names and units (values as they are; computed from "
+                      "runs not committed)" % f)
+        return 0
     # contact sheets of the phase-diagram corners
     sheets = os.path.join(out, "contact_sheets")
     for fam, cases in (("vertical", ("nParticles500_Ugas24", "nParticles2000_Ugas14",
@@ -200,6 +240,9 @@ def main(rundir, out):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    if len(args) == 3 and args[0] == "--from-results":
+        sys.exit(main(None, args[2], indir=args[1]))
+    if len(args) != 2 or args[0].startswith("-"):
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(args[0], args[1]))

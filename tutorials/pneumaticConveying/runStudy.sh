@@ -6,7 +6,11 @@
 #
 # Usage: runStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: vertical hysteresis friction restitution horizontal timestep post
-#   (default: all, in that order). timestep reruns the base point with a
+#           figures
+#   (default: all but figures, in that order). figures rebuilds the tables
+#   and plots of results/ from the committed tables in results/ alone, no
+#   run directory (collectStudy.py --from-results; what it cannot rebuild:
+#   results/README.md). timestep reruns the base point with a
 #   DEM step of t_c/113 (nDem 100) against the cases' t_c/22.6, the
 #   departure from the study's 1e-7 s that these cases make. Every stage resumes: points already
 #   done are skipped, an interrupted point restarts from its last write.
@@ -22,7 +26,11 @@ gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
 jobs=$gfJobs; runs=$gfRuns; set -- "${gfArgs[@]}"
 stages="${*:-vertical hysteresis friction restitution horizontal timestep post}"
-mkdir -p "$runs" results
+mkdir -p results
+case " $stages " in
+    " figures ") ;;  # no run directory needed
+    *) mkdir -p "$runs" ;;
+esac
 tools="$GF_ROOT/tutorials/tools"
 # points already in results/<stage>_sweep.csv (collected from an earlier run
 # directory, possibly on another machine) are not run again
@@ -63,9 +71,11 @@ for s in $stages; do
             --set nDem=100 --set endTime=10 ;;
     post)
         "$GF_PYTHON" "$here/collectStudy.py" "$runs" results ;;
+    figures)
+        "$GF_PYTHON" "$here/collectStudy.py" --from-results results results || exit 1 ;;
     *)
         echo "runStudy.sh: unknown stage '$s' (allowed: vertical hysteresis friction" \
-             "restitution horizontal timestep post)" >&2
+             "restitution horizontal timestep post figures)" >&2
         exit 2 ;;
     esac
 done

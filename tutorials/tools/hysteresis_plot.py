@@ -16,6 +16,11 @@ import numpy as np
 from granularpost import pipeline, plots, profiles
 
 
+PLATEAU_COMMENT = ("plateau means Q of the solid flow rate, first 30 % of each plateau "
+                   "skipped; Q_se = sd sqrt(tau_int / n), tau_int from the residuals "
+                   "about the plateau means")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("case", nargs="?", help="case directory of a stepped run")
@@ -82,10 +87,8 @@ def main(argv=None):
     table = plots.hysteresis_plot(paths, out, plateaus=plateaus)
     if table:
         plots.write_csv(os.path.splitext(out)[0] + "_plateaus.csv",
-                        ["path", "Ugas", "Q_mean", "Q_se", "n", "tau_int"], table,
-                        header_comment="plateau means of the solid flow rate (kg/s), "
-                        "first 30 % of each plateau skipped; se = sd sqrt(tau_int / n), "
-                        "tau_int (samples) from the residuals about the plateau means")
+                        ["path", "Ugas", "Q", "Q_se", "n", "tau_int"], table,
+                        header_comment=PLATEAU_COMMENT)
         for row in table:
             print("%-5s U = %5.2f m/s  Q = %.5g +/- %.2g kg/s" % row[:4])
     print("written %s" % out)

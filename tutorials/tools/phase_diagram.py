@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Phase diagram: solid concentration alpha x gas velocity with one marker
 per regime, from a sweep results table (CSV with columns alpha (or
-nParticles), Ugas, regime, flowRate, ...; e.g. sweep.py --post output)."""
+nParticles), Ugas, regime, Q, ...; e.g. sweep.py --post output; tables
+with the old column names, flowRate, ..., are read too)."""
 import argparse
 import os
 import sys
@@ -35,7 +36,7 @@ def main(argv=None):
         print("no rows with alpha and Ugas", file=sys.stderr)
         return 1
     regs = plots.phase_diagram(rows, a.output, title=a.title,
-                               annotate=None if a.no_annotate else "flowRate")
+                               annotate=None if a.no_annotate else "Q")
     print("%d points, regimes %s -> %s" % (len(rows), ", ".join(regs), a.output))
     return 0
 

@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 
-from granularpost import plots
+from granularpost import csvio, plots
 
 
 def main(argv=None):
@@ -23,8 +23,16 @@ def main(argv=None):
         return 1
     prefix = a.prefix or os.path.join(os.path.dirname(os.path.abspath(a.table)),
                                       "sensitivity_%s" % a.param)
-    lines = plots.sensitivity_table(rows, a.param, prefix + ".csv", prefix + ".md",
-                                    prefix + ".png")
+    # the varied column's unit from the table's own units line
+    unit = csvio.read_units(a.table).get(a.param)
+    units = {a.param: unit} if unit else None
+    try:
+        lines = plots.sensitivity_table(rows, a.param, prefix + ".csv", prefix + ".md",
+                                        prefix + ".png", units=units)
+    except csvio.UnitError as e:
+        print("sensitivity_table: %s (or give the table a '# units:' line)" % e,
+              file=sys.stderr)
+        return 2
     print("\n".join(lines))
     return 0
 

@@ -23,19 +23,23 @@ Examples (vertical conveying, alpha 0.16, 14 m/s, 4 s of flow):
       --setting demPerFluid --values 1,5,10,50 --run-dir runs/trade/settling
 Re-running the same command resumes; --collect-only only rebuilds the
 tables from finished runs; --archive DIR keeps every finished run's figures
-(in the repository) so a study can be finished on another machine.
+and the stage's definition (DIR/_stage.json; in the repository) so a study
+can be finished on another machine and its tables rebuilt without any run
+directory (tutorials/tradeStudy/figures.py). Column names and units: the
+CSV's '# units:' line (tutorials/tools/README.md, "Tables").
 """
 import argparse
 import os
 import sys
 
-from granularpost import caseio, sweeprun, tradestudy as T
+from granularpost import caseio, csvio, sweeprun, tradestudy as T
 
 
 def parse_limits(specs, scene):
     out = {}
     for s in specs:
         k, _, v = s.partition("=")
+        k = csvio.canonical_name(k)  # flowRateError is QError
         if k not in T.ERROR_KEYS[scene] or not v:
             raise T.SettingError("--limit %r: expected ERROR=FRACTION with ERROR one of %s"
                                  % (s, ", ".join(T.ERROR_KEYS[scene])))
@@ -58,7 +62,7 @@ def main(argv=None):
     ap.add_argument("--command", default="./Allrun")
     ap.add_argument("--limit", action="append", default=[], metavar="ERROR=FRACTION",
                     help="accuracy limit for choosing the cheapest value "
-                         "(default conveying: flowRateError=0.02 profileError=0.05)")
+                         "(default conveying: QError=0.02 profileError=0.05)")
     ap.add_argument("-j", "--jobs", type=int, default=1)
     ap.add_argument("--collect-only", action="store_true")
     ap.add_argument("--archive", metavar="DIR",
@@ -78,7 +82,7 @@ def main(argv=None):
         pfile = os.path.join(a.template, a.params_file)
         edits = {v: T.edits_for(a.setting, v, params, pfile) for v in values}
         limits = parse_limits(a.limit, a.scene) if a.limit else \
-            ({"flowRateError": 0.02, "profileError": 0.05} if a.scene == "conveying"
+            ({"QError": 0.02, "profileError": 0.05} if a.scene == "conveying"
              else {T.PRIMARY[a.scene]: 0.02})
     except (T.SettingError, OSError, ValueError) as e:
         print("trade_study: %s" % e, file=sys.stderr)

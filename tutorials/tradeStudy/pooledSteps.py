@@ -10,18 +10,23 @@ pooled within-step spread.
 
 Inputs: the archived points (results/points/<stage>/<case>.json); replicate
 runs not run by a trade stage are archived into results/points/replicates/
-from their run directories when those exist (GF_RUNS/trade/...).
-Writes results/coupling_step_pooled.{csv,md}.
+from their run directories when those exist (GF_RUNS/trade/...), unless
+--from-points (the figures stage: the archive alone).
+Writes results/coupling_step_pooled.{csv,md} (per step) and
+results/coupling_step_pooled_runs.csv (the runs pooled); units on the CSVs'
+'# units:' lines.
 
-Usage: pooledSteps.py [RUNS]   (RUNS default: $GF_RUNS or ../../../runs)
+Usage: pooledSteps.py [--from-points] [--points DIR] [--out DIR] [RUNS]
+       (RUNS default: $GF_RUNS or ../../../runs; DIR defaults results/points
+       and results next to this script)
 """
-import csv
+import argparse
 import math
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-from granularpost import tradestudy as T
+from granularpost import csvio, tradestudy as T
 
 POINTS = os.path.join(HERE, "results", "points")
 # (coupling step, shares, seed, archive stage/case, run directory under trade/)
@@ -37,11 +42,13 @@ RUNS = [
     ("1e-4", "exact", 0, "exactShares/demPerFluid20", None),
 ]
 REF = "1e-5"
+COMMENT = "vertical scene, alpha 0.16, 14 m/s, 5 s of gas flow; every run at the coupling " \
+    "steps 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate seeds)"
 
 
-def load(archive, rundir):
+def load(points, archive, rundir):
     stage, name = os.path.split(archive)
-    adir = os.path.join(POINTS, stage)
+    adir = os.path.join(points, stage)
     if rundir and os.path.isdir(rundir):
         T.archive_run(adir, name, {"value": name}, T.conveying_metrics(rundir))
     rec = T.archived(adir, name)
@@ -51,13 +58,21 @@ def load(archive, rundir):
 
 
 def main(argv):
-    runs = argv[1] if len(argv) > 1 else os.environ.get(
-        "GF_RUNS", os.path.join(HERE, "..", "..", "..", "runs"))
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="?", default=None)
+    ap.add_argument("--from-points", action="store_true",
+                    help="the archived points only (no run directory is looked at)")
+    ap.add_argument("--points", default=POINTS)
+    ap.add_argument("--out", default=os.path.join(HERE, "results"))
+    opt = ap.parse_args(argv[1:])
+    runs = opt.runs or os.environ.get("GF_RUNS", os.path.join(HERE, "..", "..", "..", "runs"))
     rows = []
     for step, shares, seed, archive, rd in RUNS:
-        m = load(archive, os.path.join(runs, "trade", rd) if rd else None)
+        path = os.path.join(runs, "trade", rd) if rd and not opt.from_points else None
+        m = load(opt.points, archive, path)
         rows.append({"step": step, "shares": shares, "seed": seed, "source": archive,
-                     "flowRate": m["flowRate"], "profile": m["profile"]})
+                     "Q": m["Q"], "profile": m["profile"]})
     steps = []
     for r in rows:
         if r["step"] not in steps:
@@ -65,7 +80,7 @@ def main(argv):
     by = {s: [r for r in rows if r["step"] == s] for s in steps}
     stats = {}
     for s, rs in by.items():
-        q = [r["flowRate"] for r in rs]
+        q = [r["Q"] for r in rs]
         n = len(q)
         mean = sum(q) / n
         ss = sum((x - mean) ** 2 for x in q)
@@ -81,32 +96,38 @@ def main(argv):
         se = sp * math.sqrt(1 / v["n"] + 1 / ref["n"]) / ref["mean"] if s != REF else 0.0
         num = sum((a - b) ** 2 for a, b in zip(v["profile"], ref["profile"]))
         den = sum(b * b for b in ref["profile"])
-        out.append({"step": s, "n": v["n"], "meanFlowRate": v["mean"], "flowRateError": err,
-                    "flowRateErrorSE": se, "profileError": math.sqrt(num / den)})
-    res = os.path.join(HERE, "results")
-    with open(os.path.join(res, "coupling_step_pooled.csv"), "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["step", "shares", "seed", "source", "flowRate"])
-        for r in rows:
-            w.writerow([r["step"], r["shares"], r["seed"], r["source"], "%.6f" % r["flowRate"]])
-        w.writerow([])
-        w.writerow(["step", "n", "meanFlowRate", "flowRateError", "flowRateErrorSE", "profileError"])
-        for o in out:
-            w.writerow([o["step"], o["n"], "%.6f" % o["meanFlowRate"], "%.5f" % o["flowRateError"],
-                        "%.5f" % o["flowRateErrorSE"], "%.5f" % o["profileError"]])
+        out.append({"step": s, "n": v["n"], "Q": v["mean"], "QError": err,
+                    "QError_se": se, "profileError": math.sqrt(num / den)})
+    res = opt.out
+    os.makedirs(res, exist_ok=True)
+    csvio.write_csv(os.path.join(res, "coupling_step_pooled_runs.csv"),
+                    ["step", "shares", "seed", "source", "Q"],
+                    [[r["step"], r["shares"], r["seed"], r["source"], "%.6f" % r["Q"]]
+                     for r in rows],
+                    header_comment="the runs pooled by coupling_step_pooled.csv (" + COMMENT +
+                    "); source: results/points/<stage>/<case>.json")
+    csvio.write_csv(os.path.join(res, "coupling_step_pooled.csv"),
+                    ["step", "n", "Q", "QError", "QError_se", "profileError"],
+                    [[o["step"], o["n"], "%.6f" % o["Q"], "%.5f" % o["QError"],
+                      "%.5f" % o["QError_se"], "%.5f" % o["profileError"]] for o in out],
+                    header_comment="coupling step on per-step means (" + COMMENT + "); Q: the "
+                    "step's mean flow rate, QError: its error against the %s s mean (fraction) "
+                    "with its standard error QError_se from the pooled within-step sd; "
+                    "profileError: the mean profile's relative L2 error; runs: "
+                    "coupling_step_pooled_runs.csv" % REF)
     lines = ["# Coupling step on replicate means (vertical scene, alpha 0.16, 14 m/s, 5 s)", "",
              "Pooled within-step sd of one run's flow rate: %.4f kg/s (%.1f %% of the %s mean), "
              "%d degrees of freedom." % (sp, 100 * sp / ref["mean"], REF, dof), "",
-             "| coupling step | runs | mean Q kg/s | flow rate err | its SE | mean-profile err | within 2 % / 5 % |",
+             "| coupling step | runs | mean Q (kg/s) | Q err | its SE | mean-profile err | within 2 % / 5 % |",
              "|---|---|---|---|---|---|---|"]
     for o in out:
-        ok = abs(o["flowRateError"]) < 0.02 and o["profileError"] < 0.05
+        ok = abs(o["QError"]) < 0.02 and o["profileError"] < 0.05
         lines.append("| %s s%s | %d | %.4f | %+.2f %% | %.2f %% | %.2f %% | %s |" % (
-            o["step"], " (ref)" if o["step"] == REF else "", o["n"], o["meanFlowRate"],
-            100 * o["flowRateError"], 100 * o["flowRateErrorSE"], 100 * o["profileError"],
+            o["step"], " (ref)" if o["step"] == REF else "", o["n"], o["Q"],
+            100 * o["QError"], 100 * o["QError_se"], 100 * o["profileError"],
             "ref" if o["step"] == REF else ("yes" if ok else "no")))
-    lines += ["", "Runs: " + "; ".join("%s %s seed %d %.4f" % (r["step"], r["shares"], r["seed"],
-                                                                r["flowRate"]) for r in rows)]
+    lines += ["", "Runs (Q kg/s): " + "; ".join("%s %s seed %d %.4f" % (
+        r["step"], r["shares"], r["seed"], r["Q"]) for r in rows)]
     with open(os.path.join(res, "coupling_step_pooled.md"), "w") as fh:
         fh.write("\n".join(lines) + "\n")
     print("\n".join(lines))

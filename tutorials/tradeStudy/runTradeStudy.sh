@@ -5,13 +5,15 @@
 # flow after the 0.5 s settling), and the coupling interval and void
 # fraction on the settling sphere and the fluidized bed. Each stage writes
 # trade_<setting>.{csv,md,png} into its run directory; 'post' copies the
-# tables and plots into results/ next to this script.
+# tables and plots into results/ next to this script. 'figures' rebuilds
+# every table and plot of results/ from the archived points
+# (results/points/) alone, without any run directory (figures.py).
 #
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
 #           cellSize settling fluidizedBed fluidizedBedA defaults backward
-#           exactShares pooled post
-#           (default: all)
+#           exactShares pooled post figures
+#           (default: all but figures)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
 #   directory does not redo them), an interrupted run continues from its
@@ -110,6 +112,10 @@ for s in $stages; do
         # every run at 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate
         # seeds) on per-step means: results/coupling_step_pooled.{csv,md}
         "$GF_PYTHON" "$here/pooledSteps.py" "$(dirname "$gfRuns")" ;;
+    figures)
+        # from results/points/ alone: every stage's table and plot, the
+        # pooled coupling-step table; figures.py --help
+        "$GF_PYTHON" "$here/figures.py" --results "$here/results" || exit 1 ;;
     post)
         mkdir -p results
         for f in "$gfRuns"/*/trade_*.{csv,md,png}; do
@@ -117,7 +123,7 @@ for s in $stages; do
         done
         ls results ;;
     *)
-        echo "runTradeStudy.sh: unknown stage '$s' (allowed: $all)" >&2
+        echo "runTradeStudy.sh: unknown stage '$s' (allowed: $all figures)" >&2
         exit 2 ;;
     esac
 done
