@@ -68,6 +68,8 @@ UNITS = {
     # the other scenes of the trade study
     "terminalVelocity": "m/s", "terminalVelocityError": "-", "historyError": "-",
     "porosity": "-", "porosityError": "-",
+    # the other figures of a run's metrics.json
+    "steady": "-", "phiMean": "-", "phiProfile": "-",
     # caseParameters keys a sweep varies (the conveying schema's units)
     "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-",
     "rollingFriction": "m", "settleTime": "s", "endTime": "s", "writeInterval": "s",
@@ -111,6 +113,9 @@ def unit_of(name, units=None):
         return units[name]
     if name in UNITS:
         return UNITS[name]
+    if name.startswith("m_") and name[2:] in UNITS:
+        # a figure of a run's metrics.json copied into a table as m_<name>
+        return UNITS[name[2:]]
     for rx, u in PATTERNS:
         if rx.match(name):
             return u

@@ -113,3 +113,32 @@ class FiguresTest(_util.TmpDirCase):
                          ("cpu", "s"), ("tSteady", "s")):
                 if c in units:
                     self.assertEqual(units[c], u, (p, c))
+
+
+class UnitsTest(_util.TmpDirCase):
+    def test_units_line_round_trip_and_refusal(self):
+        path = os.path.join(self.tmp, "t.csv")
+        csvio.write_csv(path, ["time", "Q", "m_Q", "p_t0.5", "kappa"], [[0.1, 0.2, 0.2, 3.0, 1]],
+                        header_comment="a table", units={"kappa": "1/s"})
+        with open(path) as fh:
+            lines = fh.read().split("\n")
+        self.assertEqual(lines[:3], ["# a table",
+                                     "# units: time=s Q=kg/s m_Q=kg/s p_t0.5=Pa kappa=1/s",
+                                     "time,Q,m_Q,p_t0.5,kappa"])
+        self.assertEqual(csvio.read_csv(path), [{"time": 0.1, "Q": 0.2, "m_Q": 0.2,
+                                                 "p_t0.5": 3.0, "kappa": 1.0}])
+        with self.assertRaises(csvio.UnitError):
+            csvio.write_csv(path, ["time", "kappa"], [])
+        with self.assertRaises(csvio.UnitError):
+            csvio.write_csv(path, ["a b"], [], units={"a b": "-"})
+        # an older table: read under the one names, re-written with units
+        old = os.path.join(self.tmp, "old.csv")
+        with open(old, "w") as fh:
+            fh.write("case,flowRate,flowRateSE,pressureDrop\nc,0.18591918055056844,0.0013,1733\n")
+        self.assertEqual(csvio.read_rows(old), [{"case": "c", "Q": "0.18591918055056844",
+                                                 "Q_se": "0.0013", "dp": "1733"}])
+        new = csvio.reheader(old, os.path.join(self.tmp, "new.csv"))
+        self.assertEqual(csvio.read_units(new), {"case": "-", "Q": "kg/s", "Q_se": "kg/s",
+                                                 "dp": "Pa"})
+        self.assertEqual(csvio.read_rows(new), csvio.read_rows(old))
+        self.assertEqual(csvio.compare_csv(new, old), [])
