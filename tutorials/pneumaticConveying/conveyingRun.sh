@@ -26,7 +26,7 @@ complete)
     ;;
 *)
     [ "$gfState" = resume ] && echo "${PWD##*/}: resuming from t = $gfStart s (same parameters)"
-    [ -d constant/polyMesh ] || gfRun blockMesh || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
+    [ -d constant/polyMesh ] || gfBlockMesh || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     # for the post-processing tools: cell centres
     [ -f 0/C ] || gfRun postProcess -func writeCellCentres -time 0 >/dev/null
     np=$(gfParam nProcs $P); np=${np:-1}
