@@ -6,33 +6,21 @@ Description
     Couples a LIGGGHTS instance, running inside the solver's processes on
     the same MPI communicator, to the porosity-weighted fluid equations
     (SPEC eqs. (3)-(5)). Per fluid step:
-      update(U):  particle data DEM -> CFD at t^n, porosity, drag
-                  coefficients, implicit/explicit momentum source;
+      update(U):  particle data DEM -> CFD at t^n, porosity, the forces'
+                  reaction on the fluid (implicit/explicit momentum source);
       (fluid solve to t^{n+1})
       evolve(U,p): particle forces from the final U^{n+1}, CFD -> DEM, then
                   N DEM steps to t^{n+1} with the forces held.
-    Run-time guards (couplingProperties, all optional):
-      guards { active yes; maxOverlap 0.5; maxCourant 5; }
-    check every coupling step for NaN/Inf in particle or fluid data, a
-    particle outside the mesh, a particle-particle overlap above
-    maxOverlap x the smaller radius and a fluid Courant number (with the
-    interstitial velocity) above maxCourant. A trip writes the last state
-    that is still finite (fluid and DEM at one time, restartable with
-    startFrom latestTime) and stops with the particle or cell, the time
-    and the limit.
     Both phases thus receive the same impulse over the same interval, so
     fluid + particle momentum changes only by external forces.
 
-    Pairings (SPEC section 3), keyword modelType:
-      A            drag beta (u-v) with beta the pure drag; particles also get
-                   -V_p grad p and buoyancy; fluid -eps grad p.
-      B (default)  total fluid force (beta/eps)(u-v) (eq. 6) and buoyancy;
-                   fluid -grad p.
-      studyLiteral eq. (6) without buoyancy; fluid -eps grad p + eps g, as
-                   printed in the study.
-    In A and B the pressure is the fluid pressure less its hydrostatic part
-    rho_f g.x, which reaches the particles as buoyancy -rho_f V_p g, so the
-    fluid equation carries no gravity and the budget closes.
+    The parts:
+      couplingPairing  modelType / forceModels: the particle forces and the
+                       fluid's pressure form (SPEC section 3);
+      forceModel       the list of particle forces (drag, pressureGradient,
+                       buoyancy), run-time selected;
+      couplingGuards   run-time guards;
+      couplingClock    the stage timing report.
 \*---------------------------------------------------------------------------*/
 
 #ifndef granularCoupling_H
@@ -40,11 +28,14 @@ Description
 
 #include "fvCFD.H"
 #include "IOdictionary.H"
-#include "dragModel.H"
+#include "couplingPairing.H"
+#include "forceModel.H"
 #include "voidFractionModel.H"
 #include "particleExchange.H"
+#include "couplingGuards.H"
+#include "couplingClock.H"
 #include "OFstream.H"
-#include <chrono>
+#include "PtrList.H"
 #include <memory>
 
 namespace gfCoupling
@@ -59,17 +50,14 @@ namespace granular
 
 class granularCoupling
 {
-public:
-    enum class pairing { A, B, studyLiteral };
-
-private:
     const fvMesh& mesh_;
     IOdictionary dict_;
 
-    pairing pairing_;
+    couplingClock clock_;
+
+    //- The force list and the fluid form
+    couplingPairing pairing_;
     bool implicit_;
-    bool gradPForce_;
-    bool buoyancy_;
     scalar rho_;
     scalar nu_;
     vector g_;
@@ -78,9 +66,10 @@ private:
     label demStepsPerFluidStep_;
     scalar dtDem_;
 
-    autoPtr<dragModel> drag_;
     autoPtr<voidFractionModel> voidFraction_;
     particleExchange exchange_;
+    PtrList<forceModel> forces_;
+    couplingGuards guards_;
 
     volScalarField& eps_;
     volScalarField Ksl_;          // implicit coefficient [1/s] (kinematic)
@@ -89,79 +78,80 @@ private:
     granularParcels local_;       // this rank's DEM particles
     granularParcels here_;        // parcels this fluid rank works on
     scalarField epsP_;
-    scalarField beta_;            // per parcel, pairing-adjusted [kg/s]
     vectorField fHere_;
-    vectorField fDragOld_;
     vectorField fLocal_;
 
     // Diagnostics
     scalar maxForceMismatch_;
     label nClipped_;
-    label nCoupling_;
     autoPtr<OFstream> budgetFile_;
     bool budget_;
 
-    // Run-time guards (sub-dictionary guards): on a trip the last state
-    // that is still finite is written and the run stops naming the cause
-    bool guards_;
-    scalar maxOverlap_;           // of the smaller radius
-    scalar maxCourant_;           // fluid, interstitial velocity
-    scalar overlapSeen_;
-    scalar courantSeen_;
 
-    // Timers [s]
-    enum stage { DEM, LOCATE, VOIDFRACTION, FORCES, FLUID, EXCHANGE, NSTAGE };
-    scalarList timers_;
-    // CPU time per stage as well: the wall split is inflated by whatever
-    // else shares the cores, the CPU split is not (benchmarks under load)
-    scalarList cpuTimers_;
-    double cpuTick_;
-    std::chrono::steady_clock::time_point tick_;
-    std::chrono::steady_clock::time_point wallStart_;
-    // Totals of the earlier segments of a restarted run, from the timing
-    // file written next to each DEM restart: the report then covers the
-    // whole run, so a run killed and resumed (the end of a session) still
-    // reports its cost (the trade study reads it)
-    scalar wallBefore_;
-    scalar cpuBefore_;
-    label nCouplingBefore_;
-    label segments_;
-    scalarList timersBefore_;
-    scalarList cpuTimersBefore_;
-    void readTiming(const fileName& file);
-    //- This segment's figures plus the earlier ones': wall, cpu (all ranks),
-    //  per-stage wall and cpu (max over ranks)
-    void totals(scalar& wall, scalar& cpu, scalarList& t, scalarList& c) const;
-    // Refuses an explicit coupling step beyond its stable limit
-    void checkExplicitStep() const;
-    void startTimer();
-    void stopTimer(stage s);
+    // Constructor steps
 
-    void gatherLocal();
-    //- Gather, distribute and locate; stores each particle's cell hint
-    void locateParticles();
+        //- momentumCoupling implicit | explicit
+        void readMomentumCoupling();
 
-    void checkDomain() const;
-    void restartDEMIfNeeded();
+        //- rho, nu (constant/transportProperties), g (constant/g)
+        void readFluidProperties();
 
-    //- DEM state at the start of a fluid step: finite, inside the mesh,
-    //  overlaps below maxOverlap
-    void checkDEM();
+        //- The forceModels of the pairing, in the list's order
+        void selectForces();
 
-    //- Write the current fields (after stepping the clock back to the
-    //  time they hold) and the DEM, then stop with the message
-    [[noreturn]] void trip(const string& message);
+        //- LIGGGHTS in this process on the input demInput (a restarted
+        //  run reads its restart and the earlier segments' timing)
+        void startDEM();
+
+        //- The fluid step a whole number of DEM steps, no adjustTimeStep,
+        //  the DEM step within the contact time's limit
+        void checkTimeSteps();
+
+        //- The DEM box inside the mesh
+        void checkDomain() const;
+
+        //- A fresh start takes the initial particles' porosity as the
+        //  old-time value too
+        void initialPorosity();
+
+        //- momentumBudget yes: the per-step budget file
+        void openBudget();
+
+
+    // Coupling step parts
+
+        void gatherLocal();
+
+        //- Gather, distribute and locate; stores each particle's cell
+        //  hint
+        void locateParticles();
+
+        //- A run that starts after t = 0 continues an earlier one
+        //  (OpenFOAM's timeIndex comes from the time directory, so it
+        //  cannot tell)
+        bool restarting() const { return mesh_.time().value() > 0; }
+
 
 public:
     granularCoupling(const fvMesh& mesh, volScalarField& eps);
     ~granularCoupling();
 
-    //- Fluid-side switches for the solver
-    bool epsGradP() const { return pairing_ != pairing::B; }
-    bool fluidGravity() const { return pairing_ == pairing::studyLiteral; }
+    //- Fluid-side switches for the solver: the pairing's pressure form
+    bool epsGradP() const { return pairing_.epsGradP(); }
+    bool fluidGravity() const { return pairing_.fluidGravity(); }
     const vector& g() const { return g_; }
     scalar rho() const { return rho_; }
     scalar nu() const { return nu_; }
+
+    //- What the force models see of the current step
+    const fvMesh& mesh() const { return mesh_; }
+    const couplingPairing& pairing() const { return pairing_; }
+    bool implicit() const { return implicit_; }
+    const granularParcels& parcels() const { return here_; }
+    const scalarField& epsP() const { return epsP_; }
+    const volScalarField& voidfraction() const { return eps_; }
+    const voidFractionModel& voidFraction() const { return voidFraction_(); }
+    const particleExchange& exchange() const { return exchange_; }
 
     //- DEM -> CFD at the start of a fluid step
     void update(const volVectorField& U);
@@ -170,8 +160,8 @@ public:
     tmp<fvVectorMatrix> momentumSource(volVectorField& U) const;
 
     //- Fluid time derivative start: mark the fluid solve timer
-    void startFluid() { startTimer(); }
-    void endFluid() { stopTimer(FLUID); }
+    void startFluid() { clock_.start(); }
+    void endFluid() { clock_.stop(couplingClock::FLUID); }
 
     //- After the fluid solve: finite fields and Courant number below
     //  maxCourant; on a trip the fields go back to the step's start
@@ -191,7 +181,8 @@ public:
     //- Momentum of the particles (all ranks)
     vector particleMomentum() const;
 
-    //- Print the stage timing split
+    //- Print the stage timing split, the drag mismatch and the guards'
+    //  maxima
     void report() const;
 
     //- The DEM's screen output (each run's thermo lines and loop time) on
