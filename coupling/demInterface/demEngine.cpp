@@ -156,6 +156,24 @@ void demEngine::writeRestart(const std::string &file) {
   ranOnce_ = false;
 }
 
+void demEngine::deleteAtoms(const std::vector<int> &ids) {
+  if (ids.empty())
+    return;
+  // Before the first coupled run the set-up comes anyway and the forces
+  // are not yet the coupled ones: nothing to hold
+  if (ranOnce_)
+    fix_->hold();
+  std::string line = "group gfRemoved id";
+  for (const int id : ids)
+    line += " " + std::to_string(id);
+  command(line);
+  // compress no: the other atoms keep their ids (the removal table and
+  // the dumps name particles by id)
+  command("delete_atoms group gfRemoved compress no");
+  command("group gfRemoved delete");
+  ranOnce_ = false;
+}
+
 double demEngine::timeStep() const { return lmp_->update->dt; }
 
 double demEngine::time() const {

@@ -38,6 +38,12 @@ public:
   // and by the next run() here
   void writeRestart(const std::string &file);
 
+  // Deletes the atoms with these ids (delete_atoms, ids kept as they are).
+  // Collective: every rank passes the same list. The next run() sets up
+  // (the neighbour lists still hold the deleted atoms), with the other
+  // atoms' total forces held as a continuing run has them.
+  void deleteAtoms(const std::vector<int> &ids);
+
   double timeStep() const;
   double time() const; // elapsed simulated time of the DEM
   long step() const;

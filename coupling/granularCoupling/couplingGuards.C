@@ -1,5 +1,9 @@
 #include "couplingGuards.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 #include "demEngine.h"
+#include <algorithm>
+#include <sstream>
 
 namespace
 {
@@ -9,6 +13,8 @@ Foam::string pointName(const Foam::point& p)
     return "(" + Foam::name(p.x()) + " " + Foam::name(p.y()) + " "
         + Foam::name(p.z()) + ")";
 }
+
+const Foam::fileName removedTable("postProcessing/coupling/removed.dat");
 
 } // namespace
 
@@ -28,7 +34,10 @@ Foam::granular::couplingGuards::couplingGuards
     maxOverlap_(0.5),
     maxCourant_(5),
     overlapSeen_(0),
-    courantSeen_(0)
+    courantSeen_(0),
+    outside_(outsidePolicy::stop),
+    nRemoved_(0),
+    massRemoved_(0)
 {
     if (dict.found("guards"))
     {
@@ -44,9 +53,72 @@ Foam::granular::couplingGuards::couplingGuards
         }
     }
 
+    const word om(dict.lookupOrDefault<word>("outsideMesh", "stop"));
+    if (om == "remove")
+    {
+        outside_ = outsidePolicy::remove;
+    }
+    else if (om != "stop")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown outsideMesh " << om << nl << nl
+            << "Valid outsideMesh entries are :" << nl
+            << "2(stop remove)" << exit(FatalIOError);
+    }
+
     Info<< "Coupling: guards " << (active_ ? "on" : "off") << ", maxOverlap "
         << maxOverlap_ << " of the smaller radius, maxCourant " << maxCourant_
         << endl;
+    Info<< "Coupling: outsideMesh " << om << ": a particle outside the mesh "
+        << (removeOutside() ? "is deleted and listed in " + removedTable
+                            : string("stops the run")).c_str()
+        << endl;
+
+    if (removeOutside())
+    {
+        openRemovedTable();
+    }
+}
+
+
+void Foam::granular::couplingGuards::openRemovedTable()
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    // One table for the run: a restarted segment repeats the steps from
+    // its start time, so the rows from there on are dropped
+    const Time& rt = mesh_.time();
+    const scalar t0 = rt.value();
+    DynamicList<string> kept;
+    if (t0 > 0 && isFile(removedTable))
+    {
+        IFstream is(removedTable);
+        string line;
+        while (is.good() && is.getLine(line).good())
+        {
+            std::istringstream ls(line);
+            double t;
+            if (line.size() && line[0] != '#' && (ls >> t)
+             && t < t0 - 0.5*rt.deltaTValue())
+            {
+                kept.append(line);
+            }
+        }
+    }
+    mkDir(removedTable.path());
+    removedFile_.reset(new OFstream(removedTable));
+    OFstream& os = removedFile_();
+    os.precision(16);
+    os  << "# particles deleted outside the mesh (outsideMesh remove): time"
+        << " [s] of the state, id, mass [kg], diameter [m], position [m]" << nl
+        << "# time id mass diameter x y z" << nl;
+    for (const string& l : kept)
+    {
+        os  << l.c_str() << nl;
+    }
+    os.flush();
 }
 
 
@@ -71,10 +143,12 @@ void Foam::granular::couplingGuards::checkDEM
             << " (startFrom latestTime) with a smaller DEM or fluid step."
             << exit(FatalError);
     }
-    // Outside the mesh (a wall gap, or walls that do not enclose the mesh)
+    // Outside the mesh (a wall gap, or walls that do not enclose the
+    // mesh); with outsideMesh remove the location deletes it instead
     const boundBox& bb = meshBounds_;
     label outId = -1;
     point outX(Zero);
+    if (!removeOutside())
     {
         double** x = dem.x();
         bool per[3];
@@ -190,6 +264,89 @@ void Foam::granular::couplingGuards::checkFluid
 }
 
 
+Foam::label Foam::granular::couplingGuards::remove
+(
+    gfCoupling::demEngine& dem,
+    const labelList& local,
+    const scalar t
+)
+{
+    // one reduction a step when nothing leaves
+    if (returnReduce(local.size(), sumOp<label>()) == 0)
+    {
+        return 0;
+    }
+
+    // Every rank's rows (id mass diameter x y z) to every rank: all must
+    // delete the same ids, and the master writes them
+    const label nPer = 6;
+    List<scalarList> rows(Pstream::nProcs());
+    {
+        scalarList& mine = rows[Pstream::myProcNo()];
+        mine.setSize(nPer*local.size());
+        double** x = dem.x();
+        const double* r = dem.radius();
+        const double* m = dem.rmass();
+        const int* tag = dem.tag();
+        forAll(local, j)
+        {
+            const label i = local[j];
+            scalar* b = &mine[nPer*j];
+            b[0] = tag[i];
+            b[1] = m ? m[i] : 0;
+            b[2] = 2*r[i];
+            b[3] = x[i][0];
+            b[4] = x[i][1];
+            b[5] = x[i][2];
+        }
+    }
+    Pstream::gatherList(rows);
+    Pstream::scatterList(rows);
+
+    // By id, so that the table does not depend on the decomposition
+    DynamicList<label> ids;
+    DynamicList<const scalar*> row;
+    for (const scalarList& rp : rows)
+    {
+        for (label j = 0; nPer*j < rp.size(); ++j)
+        {
+            ids.append(label(rp[nPer*j]));
+            row.append(&rp[nPer*j]);
+        }
+    }
+    const labelList order(sortedOrder(ids));
+    std::vector<int> del;
+    scalar mass = 0;
+    for (const label o : order)
+    {
+        del.push_back(int(ids[o]));
+        mass += row[o][1];
+    }
+    dem.deleteAtoms(del);
+    nRemoved_ += order.size();
+    massRemoved_ += mass;
+
+    if (removedFile_.valid())
+    {
+        OFstream& os = removedFile_();
+        for (const label o : order)
+        {
+            const scalar* b = row[o];
+            // the time as the time directories name it: the sum of the
+            // steps carries round-off that differs between segments
+            os  << mesh_.time().timeName(t).c_str() << ' ' << label(b[0])
+                << ' ' << b[1] << ' ' << b[2] << ' ' << b[3] << ' ' << b[4]
+                << ' ' << b[5] << nl;
+        }
+        os.flush();
+    }
+    Info<< "Coupling: removed " << order.size() << " particle"
+        << (order.size() > 1 ? "s" : "") << " outside the mesh at t = "
+        << mesh_.time().timeName(t).c_str() << " s, " << mass << " kg ("
+        << removedTable.c_str() << ")" << endl;
+    return order.size();
+}
+
 
 void Foam::granular::couplingGuards::trip(const string& message)
 {
@@ -224,4 +381,10 @@ void Foam::granular::couplingGuards::report() const
         << " of the smaller radius (limit " << maxOverlap_
         << "), largest fluid Courant number " << courantSeen_ << " (limit "
         << maxCourant_ << ")" << endl;
+    if (removeOutside())
+    {
+        Info<< "Guards: removed " << nRemoved_ << " particles outside the"
+            << " mesh in this run segment, " << massRemoved_ << " kg ("
+            << removedTable.c_str() << ")" << endl;
+    }
 }

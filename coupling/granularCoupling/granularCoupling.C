@@ -314,7 +314,7 @@ void Foam::granular::granularCoupling::initialPorosity()
     // continuity equation
     if (!restarting())
     {
-        locateParticles();
+        locateParticles(mesh_.time().value());
         voidFraction_->update(here_, exchange_, eps_, epsP_);
         eps_.oldTime() == eps_;
     }
@@ -386,15 +386,33 @@ void Foam::granular::granularCoupling::gatherLocal()
 }
 
 
-void Foam::granular::granularCoupling::locateParticles()
+void Foam::granular::granularCoupling::locateParticles(const scalar t)
 {
-    gatherLocal();
-    scalar rMax = local_.size() ? max(local_.r) : 0;
-    reduce(rMax, maxOp<scalar>());
-    exchange_.distribute(local_, voidFraction_->halo(rMax), here_);
-    double* hint = dem_->cfdCell();
-    const labelList& nh = exchange_.newHints();
-    forAll(nh, i) hint[i] = nh[i];
+    // outsideMesh remove: the first pass lists the particles no rank
+    // located, which are deleted; the second locates the others again
+    // (their indices changed), and now every one must be found
+    const bool remove = guards_.removeOutside();
+    for (label pass = 0; pass < 2; ++pass)
+    {
+        gatherLocal();
+        scalar rMax = local_.size() ? max(local_.r) : 0;
+        reduce(rMax, maxOp<scalar>());
+        exchange_.distribute
+        (
+            local_, voidFraction_->halo(rMax), here_, !remove || pass > 0
+        );
+        double* hint = dem_->cfdCell();
+        const labelList& nh = exchange_.newHints();
+        forAll(nh, i) hint[i] = nh[i];
+        if (!remove || pass > 0)
+        {
+            return;
+        }
+        if (guards_.remove(*dem_, exchange_.unlocated(), t) == 0)
+        {
+            return;
+        }
+    }
 }
 
 
@@ -411,9 +429,11 @@ void Foam::granular::granularCoupling::checkFluid
 
 void Foam::granular::granularCoupling::update(const volVectorField& U)
 {
+    const Time& rt = mesh_.time();
     clock_.start();
     guards_.checkDEM(*dem_);
-    locateParticles();
+    // the particles are at the step's start, t^n
+    locateParticles(rt.value() - rt.deltaTValue());
     clock_.stop(couplingClock::LOCATE);
 
     nClipped_ = voidFraction_->update(here_, exchange_, eps_, epsP_);

@@ -19,7 +19,8 @@ Description
                        fluid's pressure form (SPEC section 3);
       forceModel       the list of particle forces (drag, pressureGradient,
                        buoyancy), run-time selected;
-      couplingGuards   run-time guards;
+      couplingGuards   run-time guards and the policy for a particle
+                       outside the mesh (outsideMesh stop | remove);
       couplingClock    the stage timing report.
 \*---------------------------------------------------------------------------*/
 
@@ -123,8 +124,10 @@ class granularCoupling
         void gatherLocal();
 
         //- Gather, distribute and locate; stores each particle's cell
-        //  hint
-        void locateParticles();
+        //  hint. With outsideMesh remove the particles that no rank
+        //  located are deleted (listed at the state's time t) and the
+        //  others located again.
+        void locateParticles(const scalar t);
 
         //- A run that starts after t = 0 continues an earlier one
         //  (OpenFOAM's timeIndex comes from the time directory, so it

@@ -94,7 +94,8 @@ void Foam::granular::particleExchange::distribute
 (
     const granularParcels& local,
     scalar halo,
-    granularParcels& here
+    granularParcels& here,
+    const bool fatalUnlocated
 )
 {
     const label nProcs = Pstream::nProcs();
@@ -118,7 +119,7 @@ void Foam::granular::particleExchange::distribute
                 any = true;
             }
         }
-        if (!any)
+        if (!any && fatalUnlocated)
         {
             FatalErrorInFunction
                 << "DEM particle id " << local.tag[i] << " at " << p
@@ -230,9 +231,16 @@ void Foam::granular::particleExchange::distribute
             ++nOwners[i];
         }
     }
+    // In no rank's box (not sent anywhere) or in no cell of the ranks
+    // that got it
+    DynamicList<label> lost;
     forAll(owner_, i)
     {
-        if (nOwners[i] == 0)
+        if (nOwners[i] == 0 && !fatalUnlocated)
+        {
+            lost.append(i);
+        }
+        else if (nOwners[i] == 0)
         {
             FatalErrorInFunction
                 << "DEM particle id " << local.tag[i] << " at " << local.x[i]
@@ -241,6 +249,7 @@ void Foam::granular::particleExchange::distribute
                 << exit(FatalError);
         }
     }
+    unlocated_.transfer(lost);
 
     // A centre exactly on a face between ranks is claimed twice: keep the
     // lowest rank so the reaction force enters the fluid once.

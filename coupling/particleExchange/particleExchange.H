@@ -50,6 +50,10 @@ class particleExchange
     //- Owner (fluid rank) of each local DEM particle, -1 if none
     labelList owner_;
 
+    //- Local DEM particles that no fluid rank located (fatalUnlocated
+    //  false)
+    labelList unlocated_;
+
     label locate(const point& p, label hint) const;
 
     template<class Type>
@@ -65,13 +69,19 @@ public:
     //- Distribute local DEM particles; local.cell carries each particle's
     //  global cell of the last step (-1 if none). halo: distance (>= max radius for
     //  spreading models, 0 otherwise) by which rank boxes are widened.
-    //  Fatal error naming the particle when a centre lies in no cell.
+    //  Fatal error naming the particle when a centre lies in no cell;
+    //  with fatalUnlocated false such particles are listed in
+    //  unlocated() instead (outsideMesh remove).
     void distribute
     (
         const granularParcels& local,
         scalar halo,
-        granularParcels& here
+        granularParcels& here,
+        const bool fatalUnlocated = true
     );
+
+    //- Local DEM particles of the last distribute() in no rank's cell
+    const labelList& unlocated() const { return unlocated_; }
 
     //- Return per-parcel forces of owned parcels to their DEM rank; the
     //  result is indexed like the local DEM particles of distribute().

@@ -77,3 +77,10 @@ set_tests_properties(tutorial_honestRuns PROPERTIES LABELS tutorial TIMEOUT 900
 gf_case_test(tutorial_inclinedPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/inclinedPipe
              settleTime=0.05 endTime=0.2 writeInterval=0.1)
+# outsideMesh remove: beads leaving through an open top are deleted and
+# listed in removed.dat (serial in segments, resumed, and on two ranks);
+# the default, stop, stops with the id
+add_test(NAME stability_outsideMeshRemove
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outsideMeshRemove.sh ${GF_WORK}/stability_outsideMeshRemove)
+set_tests_properties(stability_outsideMeshRemove PROPERTIES LABELS stability TIMEOUT 600
+                     RUN_SERIAL TRUE ENVIRONMENT "GF_ROOT=${GF_ROOT}")
