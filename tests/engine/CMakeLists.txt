@@ -84,3 +84,9 @@ add_test(NAME stability_outsideMeshRemove
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outsideMeshRemove.sh ${GF_WORK}/stability_outsideMeshRemove)
 set_tests_properties(stability_outsideMeshRemove PROPERTIES LABELS stability TIMEOUT 600
                      RUN_SERIAL TRUE ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# forceModels and its pairing: bad names list the valid ones, inconsistent
+# lists the valid combinations; a list equals its modelType shorthand
+add_test(NAME stability_forceModelsInput
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forceModelsInput.sh ${GF_WORK}/stability_forceModelsInput)
+set_tests_properties(stability_forceModelsInput PROPERTIES LABELS stability TIMEOUT 600
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
