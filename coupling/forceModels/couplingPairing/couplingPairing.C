@@ -130,10 +130,21 @@ Foam::granular::couplingPairing::couplingPairing(const dictionary& dict)
                 }
             }
         }
+        // The forces that make a pairing; any other model (a lift, an
+        // added mass) goes with every pairing
+        const wordList paired(words(table[0].forces));
+        DynamicList<word> own;
+        for (const word& w : list)
+        {
+            if (paired.found(w))
+            {
+                own.append(w);
+            }
+        }
         const combination* match = nullptr;
         for (const combination& c : table)
         {
-            if (sameSet(list, words(c.forces)))
+            if (sameSet(own, words(c.forces)))
             {
                 match = &c;
             }

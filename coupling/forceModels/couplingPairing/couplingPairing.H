@@ -21,7 +21,9 @@ Description
     With only modelType the list is the pairing's. With only forceModels
     the pairing is the one whose list it is (any order; the forces are
     added in the order given). With both they must match. Any other list
-    is refused with the valid combinations. The older switches
+    is refused with the valid combinations. Force models outside the
+    table (none yet: a lift, an added mass) may be added to any pairing's
+    list. The older switches
     pressureGradientForce and buoyancy (yes/no, without forceModels) still
     edit the pairing's list, with a warning that the pairing is then
     inconsistent (kept to demonstrate what the missing force costs).
