@@ -106,7 +106,8 @@ Foam::granular::couplingPairing::couplingPairing(const dictionary& dict)
 
     if (dict.found("forceModels"))
     {
-        // One way to say it: two could disagree
+        // One way to give the list: the list and the switches could
+        // disagree
         if (dict.found("pressureGradientForce") || dict.found("buoyancy"))
         {
             FatalIOErrorInFunction(dict)
@@ -130,8 +131,9 @@ Foam::granular::couplingPairing::couplingPairing(const dictionary& dict)
                 }
             }
         }
-        // The forces that make a pairing; any other model (a lift, an
-        // added mass) goes with every pairing
+        // The forces that make a pairing (pairing A's list holds all of
+        // them); any other model (a lift, an added mass) goes with every
+        // pairing
         const wordList paired(words(table[0].forces));
         DynamicList<word> own;
         for (const word& w : list)
