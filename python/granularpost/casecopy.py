@@ -116,9 +116,10 @@ def clean_template(case, log=print):
     if t is None:
         return
     import filecmp
+    own = set(tracked_files(case) or [])  # one git call, not one a file
     for rel in _source_files(t):
         d = os.path.join(case, rel)
-        if not os.path.isfile(d) or rel in (tracked_files(case) or []):
+        if not os.path.isfile(d) or rel in own:
             continue
         if filecmp.cmp(d, os.path.join(t, rel), shallow=False):
             os.remove(d)

@@ -67,11 +67,6 @@ def _fields(case):
     return sorted(names | {"phi", "U"})
 
 
-def _recorded(case):
-    """The recorded inputs a case has (or had)."""
-    return RECORDED
-
-
 def incomplete_reason(case, name, fields):
     """None if time directory ``name`` is a complete write, else why not."""
     t = os.path.join(case, name)
@@ -111,7 +106,7 @@ def _strip(text):
 def _file_changes(case):
     """[(path, [changed lines])] between the recorded copies and the case."""
     out = []
-    for rel in _recorded(case):
+    for rel in RECORDED:
         rec = os.path.join(case, RECORD, "files", rel)
         cur = os.path.join(case, rel)
         if not os.path.exists(rec) and not os.path.exists(cur):
@@ -141,7 +136,7 @@ def _write_record(case, fp):
     os.makedirs(os.path.join(rec, "files"), exist_ok=True)
     with open(os.path.join(rec, "parameters"), "w") as fh:
         fh.write("\n".join(fp) + "\n")
-    for rel in _recorded(case):
+    for rel in RECORDED:
         src = os.path.join(case, rel)
         if os.path.isfile(src):
             dst = os.path.join(rec, "files", rel)
