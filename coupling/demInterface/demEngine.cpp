@@ -120,12 +120,16 @@ void demEngine::enableCoupling() {
   // cell number, -1 none): migrates with its atom, starts the next search
   if (lmp_->modify->find_fix("cfdCell") < 0)
     command("fix cfdCell all property/atom cfdCell scalar yes no no -1");
+  if (lmp_->modify->find_fix("cfdDrag") < 0)
+    command("fix cfdDrag all property/atom cfdDrag vector yes no no "
+            "0 0 0 0 0 0 0 0 0 0");
   // the total force and torque at a restart write, for the next set-up
   if (lmp_->modify->find_fix("cfdHeld") < 0)
     command("fix cfdHeld all property/atom cfdHeld vector yes no no "
             "0 0 0 0 0 0 0");
   if (lmp_->modify->find_fix("cfdCouple") < 0)
-    command("fix cfdCouple all couple/granular property cfdForce held cfdHeld");
+    command("fix cfdCouple all couple/granular property cfdForce drag cfdDrag "
+            "held cfdHeld");
   int ifix = lmp_->modify->find_fix("cfdCouple");
   fix_ = dynamic_cast<LAMMPS_NS::FixCoupleGranular *>(lmp_->modify->fix[ifix]);
   fix_->init();
@@ -206,6 +210,17 @@ double *demEngine::rmass() const { return lmp_->atom->rmass; }
 int *demEngine::tag() const { return lmp_->atom->tag; }
 
 double **demEngine::cfdForce() { return fix_->force(); }
+
+double **demEngine::cfdDrag() { return fix_->drag(); }
+
+double demEngine::maxDragRelaxation() const { return fix_->maxRelaxation(); }
+
+void demEngine::pendingImpulse(double p[3]) const { fix_->pending(p); }
+
+void demEngine::lastCouplingForce(double f[3]) const {
+  for (int k = 0; k < 3; ++k)
+    f[k] = fix_->compute_vector(k);
+}
 
 double *demEngine::cfdCell() {
   int ifix = lmp_->modify->find_fix("cfdCell");

@@ -62,6 +62,21 @@ public:
   // nLocal x 3 array that fix couple/granular adds to the DEM force.
   double **cfdForce();
 
+  // nLocal x 10 array of the drag fix couple/granular re-evaluates on every
+  // DEM step: beta [kg/s], fluid velocity (3), the impulse the fluid was
+  // given for it (3), the impulse received since the exchange (3)
+  double **cfdDrag();
+
+  // max beta dt_DEM / m over all particles (collective)
+  double maxDragRelaxation() const;
+
+  // promised minus received drag impulse, summed over all ranks
+  // (collective): what the fluid still owes the particles' momentum
+  void pendingImpulse(double p[3]) const;
+
+  // total coupling force of the last DEM step (collective)
+  void lastCouplingForce(double f[3]) const;
+
   // nLocal array: global fluid cell of each particle at the last exchange
   double *cfdCell();
 

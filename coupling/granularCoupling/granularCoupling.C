@@ -3,6 +3,8 @@
 #include "uniformDimensionedFields.H"
 #include "OSspecific.H"
 #include "fvm.H"
+#include "IFstream.H"
+#include <cstdlib>
 
 namespace
 {
@@ -49,6 +51,7 @@ Foam::granular::granularCoupling::granularCoupling
     clock_(mesh.time()),
     pairing_(dict_),
     implicit_(true),
+    dragFollows_(true),
     rho_(0),
     nu_(0),
     g_(Zero),
@@ -70,6 +73,7 @@ Foam::granular::granularCoupling::granularCoupling
         mesh,
         dimensionedVector(dimVelocity/dimTime, Zero)
     ),
+    Fpending_(Zero),
     maxForceMismatch_(0),
     nClipped_(0),
     budget_(false)
@@ -102,6 +106,16 @@ void Foam::granular::granularCoupling::readMomentumCoupling()
             << "Unknown momentumCoupling " << mc << nl << nl
             << "Valid momentumCoupling entries are :" << nl
             << "2(implicit explicit)" << exit(FatalIOError);
+    }
+    const word du(dict_.lookupOrDefault<word>("dragUpdate", "demStep"));
+    if (du == "demStep") dragFollows_ = true;
+    else if (du == "couplingStep") dragFollows_ = false;
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Unknown dragUpdate " << du << nl << nl
+            << "Valid dragUpdate entries are :" << nl
+            << "2(demStep couplingStep)" << exit(FatalIOError);
     }
 }
 
@@ -241,6 +255,8 @@ void Foam::granular::granularCoupling::checkTimeSteps()
     }
     Info<< "Coupling: modelType " << pairing_.name()
         << ", momentumCoupling " << (implicit_ ? "implicit" : "explicit")
+        << ", dragUpdate "
+        << (implicit_ && dragFollows_ ? "demStep" : "couplingStep")
         << ", pressureGradientForce "
         << Switch(pairing_.has("pressureGradient"))
         << ", buoyancy " << Switch(pairing_.has("buoyancy")) << nl
@@ -340,7 +356,9 @@ void Foam::granular::granularCoupling::openBudget()
         budgetFile_().precision(16);
         budgetFile_()
             << "# time Ffluid(3) Fparticles(3) Pfluid(3) Pparticles(3)"
-            << " nParticles nClippedCells" << nl;
+            << " nParticles nClippedCells Jpending(3)" << nl
+            << "# Fparticles: coupling force of the last DEM step;"
+            << " Jpending: drag impulse the fluid owes the next step" << nl;
     }
 }
 
@@ -357,6 +375,7 @@ void Foam::granular::granularCoupling::gatherLocal()
     double* r = dem_->radius();
     int* tag = dem_->tag();
     double* hint = dem_->cfdCell();
+    double** drag = dem_->cfdDrag();
     // Between re-neighbourings LIGGGHTS lets atoms drift past a periodic
     // box face; map them back so that they are located in the mesh.
     double lo[3], hi[3];
@@ -381,6 +400,15 @@ void Foam::granular::granularCoupling::gatherLocal()
         local_.origProc[i] = Pstream::myProcNo();
         local_.origIndex[i] = i;
         local_.cell[i] = hint ? label(hint[i]) : -1;
+        local_.pending[i] =
+            drag
+          ? vector
+            (
+                drag[i][4] - drag[i][7],
+                drag[i][5] - drag[i][8],
+                drag[i][6] - drag[i][9]
+            )
+          : vector::zero;
         local_.owned[i] = true;
     }
 }
@@ -448,6 +476,30 @@ void Foam::granular::granularCoupling::update(const volVectorField& U)
     {
         forces_[i].setReaction(U, K, S);
     }
+    // The drag impulse the fluid still owes from the last step's DEM
+    // steps, through the porosity model's shares (every copy deposits its
+    // cells' shares)
+    const scalarField& V = mesh_.V().field();
+    const scalar dt = rt.deltaTValue();
+    Fpending_ = Zero;
+    forAll(here_.x, k)
+    {
+        const vector& J = here_.pending[k];
+        if (here_.owned[k])
+        {
+            Fpending_ += J/dt;
+        }
+        if (J == vector::zero)
+        {
+            continue;
+        }
+        for (label i = voidFraction_->shareBegin(k); i < voidFraction_->shareEnd(k); ++i)
+        {
+            const label c = voidFraction_->shareCell(i);
+            S[c] += voidFraction_->shareWeight(i)*J/(dt*rho_*V[c]);
+        }
+    }
+    reduce(Fpending_, sumOp<vector>());
     Ksl_.correctBoundaryConditions();
     fExpl_.correctBoundaryConditions();
     clock_.stop(couplingClock::FORCES);
@@ -479,49 +531,102 @@ void Foam::granular::granularCoupling::evolve
     const vectorField& Uc = U.primitiveField();
     const scalarField& V = mesh_.V().field();
 
-    // Particle forces from the final fluid velocity, in the list's order;
-    // the fluid received exactly minus the exchanged ones (the drag)
-    // through Ksl/fExpl evaluated at that U
-    fHere_.setSize(here_.size());
-    fHere_ = Zero;
-    vector Fp(Zero), Fexchanged(Zero);
+    // Particle forces from the final fluid velocity, in the list's order.
+    // Held forces go to the DEM as they are; a force that follows the
+    // particle goes as its beta and u_p, re-evaluated on each DEM step,
+    // with the impulse beta (u_p - v^n) dt the fluid took for it. The
+    // fluid received exactly minus the exchanged forces (the drag) through
+    // Ksl/fExpl evaluated at that U.
+    const label n = here_.size();
+    const scalar dt = mesh_.time().deltaTValue();
+    const label width = 10;  // held force(3), beta, u_p(3), promised(3)
+    rowsHere_.setSize(width*n);
+    rowsHere_ = 0;
+    vector Fexchanged(Zero);
     vectorField fk;
+    scalarField beta;
+    vectorField Up;
     forAll(forces_, i)
     {
         forces_[i].force(U, p, fk);
         const bool exchanged = forces_[i].exchanged();
+        const bool follows = forces_[i].followsParticle();
+        if (follows)
+        {
+            forces_[i].linearisation(beta, Up);
+        }
         forAll(here_.x, k)
         {
-            if (here_.owned[k])
+            if (!here_.owned[k])
             {
-                fHere_[k] += fk[k];
-                if (exchanged)
-                {
-                    Fexchanged += fk[k];
-                }
+                continue;
             }
-        }
-    }
-    forAll(here_.x, k)
-    {
-        if (here_.owned[k])
-        {
-            Fp += fHere_[k];
+            scalar* row = &rowsHere_[width*k];
+            if (exchanged)
+            {
+                Fexchanged += fk[k];
+            }
+            if (!follows)
+            {
+                for (direction d = 0; d < 3; ++d) row[d] += fk[k][d];
+                continue;
+            }
+            // one force that follows the particle: the DEM has one slot
+            if (row[3] != 0)
+            {
+                FatalErrorInFunction
+                    << "forceModels: more than one force follows the "
+                    << "particle (" << forces_[i].name() << "); set "
+                    << "dragUpdate couplingStep" << exit(FatalError);
+            }
+            row[3] = beta[k];
+            for (direction d = 0; d < 3; ++d)
+            {
+                row[4 + d] = Up[k][d];
+                row[7 + d] = fk[k][d]*dt;
+            }
         }
     }
     clock_.stop(couplingClock::FORCES);
 
-    exchange_.returnForces(here_, fHere_, fLocal_);
+    exchange_.returnRows(here_, rowsHere_, width, rowsLocal_);
     double** fc = dem_->cfdForce();
-    forAll(fLocal_, i)
+    double** dr = dem_->cfdDrag();
+    const label nLocal = dem_->nLocal();
+    for (label i = 0; i < nLocal; ++i)
     {
-        fc[i][0] = fLocal_[i].x();
-        fc[i][1] = fLocal_[i].y();
-        fc[i][2] = fLocal_[i].z();
+        const scalar* row = &rowsLocal_[width*i];
+        for (direction d = 0; d < 3; ++d)
+        {
+            fc[i][d] = row[d];
+        }
+        dr[i][0] = row[3];
+        for (direction d = 0; d < 6; ++d)
+        {
+            dr[i][1 + d] = row[4 + d];
+        }
+        dr[i][7] = dr[i][8] = dr[i][9] = 0;
+    }
+    if (dragFollows_ && implicit_)
+    {
+        // SPEC eq. (1) on each DEM step by forward Euler: beyond
+        // beta dt/m = 1 the particle overshoots the gas velocity
+        const scalar relax = dem_->maxDragRelaxation();
+        if (relax > 1)
+        {
+            FatalErrorInFunction
+                << "dragUpdate demStep: the drag relaxes a particle at "
+                << "beta dt/m = " << relax << " per DEM step (> 1: the "
+                << "explicit update overshoots the gas velocity)." << nl
+                << "    Reduce the DEM timestep by " << relax << " or more, "
+                << "or set dragUpdate couplingStep "
+                << "(constant/couplingProperties)." << exit(FatalError);
+        }
     }
     clock_.stop(couplingClock::EXCHANGE);
 
-    // Budget: fluid reaction of the exchanged part, summed over cells
+    // Budget: fluid reaction of the exchanged part, summed over cells,
+    // less the pending impulse of the last step it also carried
     vector Ffluid(Zero);
     forAll(Uc, c)
     {
@@ -530,9 +635,13 @@ void Foam::granular::granularCoupling::evolve
     reduce(Ffluid, sumOp<vector>());
     reduce(Fexchanged, sumOp<vector>());
     const scalar scale = max(mag(Fexchanged), VSMALL);
-    maxForceMismatch_ = max(maxForceMismatch_, mag(Ffluid + Fexchanged)/scale);
+    maxForceMismatch_ = max
+    (
+        maxForceMismatch_,
+        mag(Ffluid - Fpending_ + Fexchanged)/scale
+    );
 
-    // DEM to the new fluid time with the forces held
+    // DEM to the new fluid time
     dem_->run(demStepsPerFluidStep_);
     clock_.stop(couplingClock::DEM);
     clock_.countStep();
@@ -544,16 +653,21 @@ void Foam::granular::granularCoupling::evolve
         forAll(Uc, c) Pf += rho_*e[c]*V[c]*Uc[c];
         reduce(Pf, sumOp<vector>());
         const vector Pp = particleMomentum();
-        reduce(Fp, sumOp<vector>());
+        // the force of the last DEM step, which starts the next step's
+        // first half-kick
+        double f[3], j[3];
+        dem_->lastCouplingForce(f);
+        dem_->pendingImpulse(j);
         if (budgetFile_.valid())
         {
             budgetFile_()
                 << mesh_.time().value() << ' '
                 << Ffluid.x() << ' ' << Ffluid.y() << ' ' << Ffluid.z() << ' '
-                << Fp.x() << ' ' << Fp.y() << ' ' << Fp.z() << ' '
+                << f[0] << ' ' << f[1] << ' ' << f[2] << ' '
                 << Pf.x() << ' ' << Pf.y() << ' ' << Pf.z() << ' '
                 << Pp.x() << ' ' << Pp.y() << ' ' << Pp.z() << ' '
-                << dem_->nGlobal() << ' ' << nClipped_ << nl;
+                << dem_->nGlobal() << ' ' << nClipped_ << ' '
+                << j[0] << ' ' << j[1] << ' ' << j[2] << nl;
         }
     }
 }
@@ -572,6 +686,25 @@ void Foam::granular::granularCoupling::write() const
 void Foam::granular::granularCoupling::report() const
 {
     clock_.report();
+    // Peak resident memory of each rank (VmHWM of /proc/self/status), for
+    // the benchmarks' memory figures
+    scalar hwm = 0;
+    {
+        IFstream is("/proc/self/status");
+        string line;
+        while (is.good() && is.getLine(line))
+        {
+            if (line.compare(0, 6, "VmHWM:") == 0)
+            {
+                hwm = std::atof(line.c_str() + 6)/1024.0;
+            }
+        }
+    }
+    scalar hwmMax = hwm, hwmSum = hwm;
+    reduce(hwmMax, maxOp<scalar>());
+    reduce(hwmSum, sumOp<scalar>());
+    Info<< "Coupling: peak memory " << hwmMax << " MB (largest rank), "
+        << hwmSum << " MB (all " << Pstream::nProcs() << " ranks)" << endl;
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;
     guards_.report();

@@ -12,7 +12,16 @@ Description
       evolve(U,p): particle forces from the final U^{n+1}, CFD -> DEM, then
                   N DEM steps to t^{n+1} with the forces held.
     Both phases thus receive the same impulse over the same interval, so
-    fluid + particle momentum changes only by external forces.
+    fluid + particle momentum changes only by external forces. With
+    dragUpdate demStep (the default) the DEM re-evaluates the drag
+    beta (u^{n+1} - v) on each of its steps; the fluid, which took
+    beta (u^{n+1} - v^n), gets the difference to the impulse the particles
+    actually received as an explicit source over the next fluid step
+    (the budget counts it as pending until then).
+
+    Entries (constant/couplingProperties):
+        momentumCoupling  implicit;     // explicit
+        dragUpdate        demStep;      // couplingStep: drag held
 
     The parts:
       couplingPairing  modelType / forceModels: the particle forces and the
@@ -59,6 +68,7 @@ class granularCoupling
     //- The force list and the fluid form
     couplingPairing pairing_;
     bool implicit_;
+    bool dragFollows_;
     scalar rho_;
     scalar nu_;
     vector g_;
@@ -79,8 +89,11 @@ class granularCoupling
     granularParcels local_;       // this rank's DEM particles
     granularParcels here_;        // parcels this fluid rank works on
     scalarField epsP_;
-    vectorField fHere_;
-    vectorField fLocal_;
+    scalarField rowsHere_;
+    scalarField rowsLocal_;
+
+    //- The pending impulse given to the fluid this step [N]
+    vector Fpending_;
 
     // Diagnostics
     scalar maxForceMismatch_;
@@ -91,7 +104,8 @@ class granularCoupling
 
     // Constructor steps
 
-        //- momentumCoupling implicit | explicit
+        //- momentumCoupling implicit | explicit, dragUpdate demStep |
+        //  couplingStep
         void readMomentumCoupling();
 
         //- rho, nu (constant/transportProperties), g (constant/g)
@@ -150,6 +164,7 @@ public:
     const fvMesh& mesh() const { return mesh_; }
     const couplingPairing& pairing() const { return pairing_; }
     bool implicit() const { return implicit_; }
+    bool dragFollowsParticle() const { return dragFollows_; }
     const granularParcels& parcels() const { return here_; }
     const scalarField& epsP() const { return epsP_; }
     const volScalarField& voidfraction() const { return eps_; }

@@ -34,6 +34,10 @@ struct granularParcels
     labelList origProc;
     labelList origIndex;
     labelList cell;   // local cell holding the centre, -1 for halo copies
+    //- Drag impulse the fluid promised the particle at the last exchange
+    //  minus what it received over the DEM steps since [N s]: the fluid
+    //  owes it this much (fix couple/granular)
+    vectorField pending;
     boolList owned;   // centre in one of this rank's cells
 
     label size() const { return x.size(); }
@@ -41,6 +45,7 @@ struct granularParcels
     void setSize(label n)
     {
         x.setSize(n); v.setSize(n); omega.setSize(n); r.setSize(n);
+        pending.setSize(n, Zero);
         tag.setSize(n); origProc.setSize(n); origIndex.setSize(n);
         cell.setSize(n, -1); owned.setSize(n, false);
     }

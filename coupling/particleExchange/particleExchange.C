@@ -132,9 +132,9 @@ void Foam::granular::particleExchange::distribute
     }
     forAll(dest, proci) sendIndex_[proci].transfer(dest[proci]);
 
-    // Send: 13 numbers a particle (tag, index and the global cell that
+    // Send: 16 numbers a particle (tag, index and the global cell that
     // held it last time, all exactly representable)
-    const label nPer = 13;
+    const label nPer = 16;
     List<scalarList> sendBuf(nProcs), recvBuf;
     forAll(sendIndex_, proci)
     {
@@ -154,13 +154,17 @@ void Foam::granular::particleExchange::distribute
             }
             b[11] = local.r[i];
             b[12] = local.cell[i];
+            for (direction d = 0; d < 3; ++d)
+            {
+                b[13 + d] = local.pending[i][d];
+            }
         }
     }
     Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
     DynamicList<label> tagD, procD, idxD, hintD;
     DynamicList<point> xD;
-    DynamicList<vector> vD, wD;
+    DynamicList<vector> vD, wD, pD;
     DynamicList<scalar> rD;
     forAll(recvBuf, proci)
     {
@@ -175,13 +179,14 @@ void Foam::granular::particleExchange::distribute
             vD.append(vector(b[5], b[6], b[7]));
             wD.append(vector(b[8], b[9], b[10]));
             rD.append(b[11]);
+            pD.append(vector(b[13], b[14], b[15]));
             const label g = label(b[12]);
             hintD.append(g >= 0 && globalCells_.isLocal(g) ? globalCells_.toLocal(g) : -1);
         }
     }
 
     here.x.transfer(xD); here.v.transfer(vD); here.omega.transfer(wD);
-    here.r.transfer(rD); here.tag.transfer(tagD);
+    here.r.transfer(rD); here.tag.transfer(tagD); here.pending.transfer(pD);
     here.origProc.transfer(procD); here.origIndex.transfer(idxD);
 
     // Locate, starting from the cell that held the particle last time
@@ -295,49 +300,47 @@ void Foam::granular::particleExchange::distribute
 }
 
 
-void Foam::granular::particleExchange::returnForces
+void Foam::granular::particleExchange::returnRows
 (
     const granularParcels& here,
-    const vectorField& fHere,
-    vectorField& fLocal
+    const scalarField& rows,
+    const label width,
+    scalarField& local
 ) const
 {
     const label nProcs = Pstream::nProcs();
-    List<DynamicList<label>> idx(nProcs);
-    List<DynamicList<vector>> val(nProcs);
+    const label nPer = width + 1;
+    labelList count(nProcs, 0);
     forAll(here.x, k)
     {
-        if (here.owned[k])
-        {
-            idx[here.origProc[k]].append(here.origIndex[k]);
-            val[here.origProc[k]].append(fHere[k]);
-        }
+        if (here.owned[k]) ++count[here.origProc[k]];
     }
-
     List<scalarList> sendBuf(nProcs), recvBuf;
-    forAll(idx, proci)
+    forAll(sendBuf, proci)
     {
-        scalarList& buf = sendBuf[proci];
-        buf.setSize(4*idx[proci].size());
-        forAll(idx[proci], j)
-        {
-            buf[4*j] = idx[proci][j];
-            buf[4*j + 1] = val[proci][j].x();
-            buf[4*j + 2] = val[proci][j].y();
-            buf[4*j + 3] = val[proci][j].z();
-        }
+        sendBuf[proci].setSize(nPer*count[proci]);
+    }
+    count = 0;
+    forAll(here.x, k)
+    {
+        if (!here.owned[k]) continue;
+        const label proci = here.origProc[k];
+        scalar* b = &sendBuf[proci][nPer*count[proci]++];
+        b[0] = here.origIndex[k];
+        for (label j = 0; j < width; ++j) b[1 + j] = rows[width*k + j];
     }
     Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
-    fLocal.setSize(owner_.size());
-    fLocal = Zero;
+    local.setSize(width*owner_.size());
+    local = Zero;
     forAll(recvBuf, proci)
     {
         const scalarList& buf = recvBuf[proci];
-        for (label j = 0; 4*j < buf.size(); ++j)
+        for (label j = 0; nPer*j < buf.size(); ++j)
         {
-            fLocal[label(buf[4*j])] =
-                vector(buf[4*j + 1], buf[4*j + 2], buf[4*j + 3]);
+            const scalar* b = &buf[nPer*j];
+            const label i = label(b[0]);
+            for (label c = 0; c < width; ++c) local[width*i + c] = b[1 + c];
         }
     }
 }

@@ -83,13 +83,16 @@ public:
     //- Local DEM particles of the last distribute() in no rank's cell
     const labelList& unlocated() const { return unlocated_; }
 
-    //- Return per-parcel forces of owned parcels to their DEM rank; the
-    //  result is indexed like the local DEM particles of distribute().
-    void returnForces
+    //- Return width values a parcel of the owned parcels
+    //  (rows[width*k + j]) to their DEM rank, in one message a rank pair;
+    //  the result is indexed like the local DEM particles of distribute(),
+    //  zero where no value came
+    void returnRows
     (
         const granularParcels& here,
-        const vectorField& fHere,
-        vectorField& fLocal
+        const scalarField& rows,
+        const label width,
+        scalarField& local
     ) const;
 
     //- Global cell of each local DEM particle after distribute()

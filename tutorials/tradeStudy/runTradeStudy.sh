@@ -12,7 +12,8 @@
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
 #           cellSize settling fluidizedBed fluidizedBedA defaults backward
-#           exactShares pooled post figures
+#           exactShares dragUpdate dragUpdateSeed1 dragUpdateSeed2
+#           fluidCheap fluidCheapSeed1 pooled post figures
 #           (default: all but figures)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
@@ -24,7 +25,7 @@ export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/caseFunctions"
 gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
-all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares pooled post"
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares dragUpdate dragUpdateSeed1 dragUpdateSeed2 fluidCheap fluidCheapSeed1 pooled post"
 stages="${gfArgs[*]:-$all}"
 # every finished run's cost and metrics are kept in results/points/<stage>/
 # (committed), so a stage interrupted by the end of a machine's session is
@@ -47,6 +48,13 @@ V="--template $GF_ROOT/tutorials/pneumaticConveying/verticalPipe --scene conveyi
 B="--set nParticles=1000 --set Ugas=14 --set endTime=5 --set dtFluid=1e-4 --set nDem=20
    --set constant/couplingProperties:shares=sampled --set ddtScheme=Euler"
 NB="--set constant/couplingProperties:voidFractionModel=neighbourhood"
+# The stages of issue 17 run about the cases' defaults since then: divided
+# void fraction with exact shares, coupling step 5e-5 s = 10 DEM steps,
+# and the drag re-evaluated on every DEM step (dragUpdate demStep)
+D="--set nParticles=1000 --set Ugas=14 --set endTime=5 --set dtFluid=5e-5 --set nDem=10
+   --set ddtScheme=Euler --set dragUpdate=demStep"
+# the cheaper pressure solve measured against the default one
+CHEAP="--set pTolerance=1e-6 --set pSmoother=GaussSeidel"
 for s in $stages; do
     case $s in
     demStep) trade $V $B $NB --run-dir "$gfRuns/demStep" --setting demStep --values 5,10,20,50,100,200 ;;
@@ -108,6 +116,22 @@ for s in $stages; do
         trade $V $B --set constant/couplingProperties:voidFractionModel=divided \
             --set constant/couplingProperties:shares=exact \
             --run-dir "$gfRuns/exactShares" --setting demPerFluid --values 2,10,20 ;;
+    dragUpdate)
+        # the drag that follows the particle within a coupling step: the
+        # coupling step from 5e-5 to 3e-4 s (10 to 60 DEM steps of 5e-6 s;
+        # Co 0.18 to 1.05 at 14 m/s). 5e-4 s is refused by the Courant guard
+        # in the first step (Co 5.8 where the gas jets through the lattice)
+        trade $V $D --run-dir "$gfRuns/dragUpdate" --setting demPerFluid --values 40,60,10,20 ;;
+    dragUpdateSeed1|dragUpdateSeed2)
+        # replicates of the candidate steps (2e-4, 3e-4 s) for the pooled means
+        trade $V $D --set seed="${s#dragUpdateSeed}" --run-dir "$gfRuns/$s" \
+            --setting demPerFluid --values 40,60 --reference 40 ;;
+    fluidCheap|fluidCheapSeed1)
+        # the cheaper pressure solve (final tolerance 1e-6 instead of 1e-7,
+        # Gauss-Seidel instead of DIC smoothing) at the candidate steps (2e-4, 3e-4 s)
+        seed=0; [ "$s" = fluidCheapSeed1 ] && seed=1
+        trade $V $D $CHEAP --set seed=$seed --run-dir "$gfRuns/$s" \
+            --setting demPerFluid --values 40,60 --reference 40 ;;
     pooled)
         # every run at 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate
         # seeds) on per-step means: results/coupling_step_pooled.{csv,md}

@@ -177,7 +177,7 @@ void Foam::granular::forceModels::dragForce::force
     // The fluid received exactly minus this through Ksl/fParticles
     // evaluated at the final U
     const granularParcels& here = coupling_.parcels();
-    vectorField Up;
+    vectorField& Up = Up_;
     coupling_.voidFraction().readThroughShares
     (
         here, coupling_.exchange(), U.primitiveField(), Up
@@ -194,4 +194,21 @@ void Foam::granular::forceModels::dragForce::force
         // Explicit coupling holds the force that entered the fluid source
         f[k] = implicit ? beta_[k]*(Up[k] - here.v[k]) : fDragOld_[k];
     }
+}
+
+
+bool Foam::granular::forceModels::dragForce::followsParticle() const
+{
+    return coupling_.implicit() && coupling_.dragFollowsParticle();
+}
+
+
+void Foam::granular::forceModels::dragForce::linearisation
+(
+    scalarField& beta,
+    vectorField& Up
+) const
+{
+    beta = beta_;
+    Up = Up_;
 }

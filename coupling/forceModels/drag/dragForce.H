@@ -12,8 +12,11 @@ Description
     beta is computed with the fluid at t^n and deposited through the
     porosity model's shares into the fluid's momentum source (implicit:
     Ksl += w beta/(rho V), fParticles += w beta v/(rho V); explicit: the
-    force itself); the particle gets beta (u^{n+1} - v^n), or the kept
-    explicit force, so both phases receive the same impulse.
+    force itself). The particle gets beta (u^{n+1} - v) with v its velocity
+    on each DEM step (dragUpdate demStep, the default; the fluid is given
+    the difference to beta (u^{n+1} - v^n) at the next step), or
+    beta (u^{n+1} - v^n) held (dragUpdate couplingStep), or the kept
+    explicit force; both phases receive the same impulse.
 
     Entries (constant/couplingProperties, or in dragCoeffs):
         dragModel  DiFelice;            // SchillerNaumann, ErgunWenYu
@@ -43,6 +46,9 @@ class dragForce : public forceModel
     //- Explicit coupling: the force that entered the fluid source
     vectorField fDragOld_;
 
+    //- The fluid velocity at each parcel from the last force()
+    mutable vectorField Up_;
+
     //- The explicit step is checked on the first coupling step, where a
     //  bed at rest meets the gas (the largest slip of the run)
     bool checked_;
@@ -68,6 +74,11 @@ public:
     ) override;
 
     bool exchanged() const override { return true; }
+
+    //- Implicit coupling with dragUpdate demStep (the default)
+    bool followsParticle() const override;
+
+    void linearisation(scalarField& beta, vectorField& Up) const override;
 
     void force
     (

@@ -103,6 +103,16 @@ public:
     //- True when the fluid received minus this force through K and S
     virtual bool exchanged() const { return false; }
 
+    //- True when the force is beta (u_p - v) and the DEM re-evaluates it
+    //  from each DEM step's particle velocity (fix couple/granular's drag
+    //  part); false: the force of force() is held over the coupling step
+    virtual bool followsParticle() const { return false; }
+
+    //- After force(), for a model that follows the particle: beta [kg/s]
+    //  and the fluid velocity u_p it used on each parcel of this rank
+    virtual void linearisation(scalarField& beta, vectorField& Up) const
+    {}
+
     //- After the fluid solve, with U^{n+1} and p^{n+1}: the force [N] on
     //  each parcel of this rank, zero for halo copies. Collective: every
     //  rank calls it, in the list's order.

@@ -25,13 +25,15 @@ from granularpost import caseio, tradestudy
 
 
 def write_positions(suite_run, out):
+    """The suite's pipe runs along x (bottom wall y = 0), this DPMFoam
+    case's along y: x and y swap."""
     dump = os.path.join(suite_run, "DEM", "post", "dump.0.txt")
     fr = caseio.read_dump(dump)[-1]
     with open(out, "w") as fh:
         fh.write("FoamFile { version 2.0; format ascii; class vectorField; "
                  "object kinematicCloudPositions; }\n%d\n(\n" % len(fr))
         for x, y, z in zip(fr.col("x"), fr.col("y"), fr.col("z")):
-            fh.write("(%.12g %.12g %.12g)\n" % (x, y, z))
+            fh.write("(%.12g %.12g %.12g)\n" % (y, x, z))
         fh.write(")\n")
     print("compare: %d positions from %s" % (len(fr), dump))
     return 0
@@ -43,7 +45,8 @@ def suite_series(run, p):
     t, q, n, fin, texit = [], [], [], True, None
     m = float(p["rhoP"]) * math.pi / 6 * float(p["d"]) ** 3
     for fr in frames:
-        vy, y = fr.col("vy"), fr.col("y")
+        # the suite's pipe axis is x
+        vy, y = fr.col("vx"), fr.col("x")
         fin &= bool(np.all(np.isfinite(vy)))
         t.append(fr.time)
         q.append(m * vy.sum() / L)
@@ -114,9 +117,9 @@ def main(argv):
         print("  DPMFoam collision sub-cycles per fluid step: %d..%d (sub-step %.3g..%.3g s)"
               % (min(sub), max(sub), float(p["dtFluid"]) / max(sub), float(p["dtFluid"]) / min(sub)))
     print("  window before the first particle reaches the outlet: 0..%.3g s" % tw)
-    ref_wall = series[dpm][5][0]
-    print("  %-24s %10s %10s %12s %14s %12s" % ("run", "wall s", "cpu s", "DPMFoam/it", "mean Q kg/s",
-                                                  "Q at end"))
+    ref_cpu = series[dpm][5][1]
+    print("  %-24s %10s %10s %14s %14s %12s" % ("run", "wall s", "cpu s", "DPMFoam cpu/it",
+                                                  "mean Q kg/s", "Q at end"))
     rows = []
     for name, (tt, qq, nn, ff, te, (wall, cpu)) in series.items():
         sel = (tt > 0) & (tt <= tw + 1e-9)
@@ -127,9 +130,9 @@ def main(argv):
         qm = float(qq[sel].mean())
         kept = bool(np.all(nn[sel] == n0))
         ok &= ff and kept and wall is not None
-        ratio = (ref_wall / wall) if (wall and ref_wall) else float("nan")
+        ratio = (ref_cpu / cpu) if (cpu and ref_cpu) else float("nan")
         rows.append((name, qm))
-        print("  %-24s %10.1f %10.1f %12.2f %14.5g %12.5g%s"
+        print("  %-24s %10.1f %10.1f %14.2f %14.5g %12.5g%s"
               % (os.path.basename(name.rstrip("/")), wall or float("nan"), cpu or float("nan"),
                  ratio, qm, qq[-1], "" if (ff and kept) else "  (particles lost or not finite)"))
     qd = dict(rows).get(dpm)

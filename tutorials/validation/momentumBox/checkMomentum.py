@@ -1,11 +1,14 @@
 """Momentum budget of validation 5.
 
 Per coupling step n (postProcessing/coupling/momentum_0.dat): fluid
-momentum Pf, particle momentum Pp, force held on the particles Fp (drag +
-buoyancy) and the fluid reaction Ff (= -drag). Velocity Verlet applies the
-force held in step n for N - 1/2 DEM steps and the last half kick in step
-n+1, so the particles' booked momentum is Pp + dt_dem Fp / 2. Then
-    P*_n = Pf_n + Pp_n + dt_dem Fp_n / 2
+momentum Pf, particle momentum Pp, the coupling force of the step's last
+DEM step Fp (drag + buoyancy), the fluid reaction Ff and the drag impulse
+Jp the fluid still owes the particles (with dragUpdate demStep the DEM
+re-evaluates the drag on every DEM step; the fluid gets the difference to
+what it took at the next step). Velocity Verlet applies the last DEM
+step's force for half a step in step n and the other half in step n+1, so
+the particles' booked momentum is Pp + dt_dem Fp / 2. Then
+    P*_n = Pf_n + Pp_n + dt_dem Fp_n / 2 + Jp_n
 must grow by dt_f (M g + B) per step, B = -rho_f V_s g the buoyancy on
 the particles (in pairing B it is Fp + Ff). Pairing A's -V_p grad p on the
 particles is not external: read through the transpose of the volume
@@ -49,9 +52,11 @@ def main(run):
     for a, b in zip(rows[1:], rows[2:]):
         ff, fp, pf, pp = b[1:4], b[4:7], b[7:10], b[10:13]
         ffa, fpa, pfa, ppa = a[1:4], a[4:7], a[7:10], a[10:13]
+        jb = b[15:18] if len(b) >= 18 else (0.0, 0.0, 0.0)
+        ja = a[15:18] if len(a) >= 18 else (0.0, 0.0, 0.0)
         for k in range(3):
-            star_b = pf[k] + pp[k] + 0.5 * dtd * fp[k]
-            star_a = pfa[k] + ppa[k] + 0.5 * dtd * fpa[k]
+            star_b = pf[k] + pp[k] + 0.5 * dtd * fp[k] + jb[k]
+            star_a = pfa[k] + ppa[k] + 0.5 * dtd * fpa[k] + ja[k]
             ext = dtf * (m - p["rhoF"] * vs) * g[k]
             # the step's external impulse (all zero at rest in still
             # fluid: then the change itself, which must be 0)
