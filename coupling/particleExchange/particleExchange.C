@@ -20,6 +20,14 @@ Foam::granular::particleExchange::particleExchange(const fvMesh& mesh)
     procBb_[Pstream::myProcNo()] = boundBox(mesh.points(), false);
     Pstream::gatherList(procBb_);
     Pstream::scatterList(procBb_);
+
+    const vectorField& Sf = mesh.faceAreas();
+    unitFaceNormals_.setSize(Sf.size());
+    forAll(Sf, facei)
+    {
+        unitFaceNormals_[facei] = Sf[facei]/(mag(Sf[facei]) + VSMALL);
+    }
+    cellBand_ = hysteresis_*cbrt(mesh.cellVolumes());
 }
 
 
@@ -31,14 +39,14 @@ bool Foam::granular::particleExchange::nearlyInCell
 {
     // Inside every face plane of the cell, each widened by a band of
     // hysteresisTol times the cell size
-    const scalar band = hysteresis_*cbrt(mesh_.cellVolumes()[celli]);
+    const scalar band = cellBand_[celli];
     const labelList& cFaces = mesh_.cells()[celli];
+    const labelList& own = mesh_.faceOwner();
+    const vectorField& Cf = mesh_.faceCentres();
     for (const label facei : cFaces)
     {
-        vector n = mesh_.faceAreas()[facei];
-        n /= mag(n) + VSMALL;
-        if (mesh_.faceOwner()[facei] != celli) n = -n;
-        if (((p - mesh_.faceCentres()[facei]) & n) > band) return false;
+        const scalar h = (p - Cf[facei]) & unitFaceNormals_[facei];
+        if ((own[facei] == celli ? h : -h) > band) return false;
     }
     return true;
 }
@@ -104,15 +112,19 @@ void Foam::granular::particleExchange::distribute
     // Destination ranks of each local particle
     forAll(sendIndex_, proci) sendIndex_[proci].clear();
     List<DynamicList<label>> dest(nProcs);
+    List<boundBox> wide(procBb_);
+    for (boundBox& bb : wide)
+    {
+        bb.min() -= vector::uniform(halo + tol);
+        bb.max() += vector::uniform(halo + tol);
+    }
     for (label i = 0; i < local.size(); ++i)
     {
         const point& p = local.x[i];
         bool any = false;
-        forAll(procBb_, proci)
+        forAll(wide, proci)
         {
-            boundBox bb(procBb_[proci]);
-            bb.min() -= vector::uniform(halo + tol);
-            bb.max() += vector::uniform(halo + tol);
+            const boundBox& bb = wide[proci];
             if (bb.contains(p))
             {
                 dest[proci].append(i);

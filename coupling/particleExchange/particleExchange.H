@@ -41,6 +41,12 @@ class particleExchange
     //  as a fraction of the cell size
     scalar hysteresis_;
 
+    //- Unit face normals and each cell's band, computed once: the
+    //  particle-in-cell test runs for every particle every coupling step
+    //  (the mesh does not move)
+    vectorField unitFaceNormals_;
+    scalarField cellBand_;
+
     //- Global cell now holding each local DEM particle
     labelList newHint_;
 

@@ -50,7 +50,7 @@ END {
     printf "  peak memory %s MB (largest rank), %s MB (all ranks)\n", mem, memAll
     printf "  DEM %.1f s for %d steps (settling %d + coupled %d): %.3g particle-steps/s\n", dem, nset + nsteps * nd, nset, nsteps * nd, np * (nset + nsteps * nd) / dem
     printf "  fluid %.1f s: %.2f ms per fluid step\n", fl, 1000 * fl / nsteps
-    # the settling's DEM share taken out (its steps cost what the coupled ones do)
+    # the DEM share of the settling taken out (its steps cost what the coupled ones do)
     cc = cpu - dem * nset / (nset + nsteps * nd)
     printf "  coupled run: %.1f CPU s for %g s of gas flow = %.1f CPU s per simulated second (%.1f CPU min per 10 s)\n", cc, nsteps * dtf, cc / (nsteps * dtf), cc / (nsteps * dtf) * 10 / 60
     cpl = loc + vf + frc + ex

@@ -29,21 +29,39 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 from granularpost import csvio, tradestudy as T
 
 POINTS = os.path.join(HERE, "results", "points")
-# (coupling step, shares, seed, archive stage/case, run directory under trade/)
+# (coupling step, drag update and pressure solve, shares, seed, archive
+# stage/case, run directory under trade/). 'held': the drag held over the
+# coupling step (before issue 17); 'demStep': re-evaluated on every DEM
+# step; 'demStep cheap p': with the final pressure tolerance 1e-6 and
+# Gauss-Seidel smoothing (stages fluidCheap*). The runs of issue 17's
+# stages are archived by their stage (trade_study.py --archive)
 RUNS = [
-    ("1e-5", "sampled", 0, "defaults/demPerFluid2", None),
-    ("1e-5", "exact", 0, "exactShares/demPerFluid2", None),
-    ("5e-5", "sampled", 0, "defaults/demPerFluid10", None),
-    ("5e-5", "sampled", 1, "replicates/sampled_5e-5_seed1", "defaultsSeeds/seed1"),
-    ("5e-5", "sampled", 2, "replicates/sampled_5e-5_seed2", "defaultsSeeds/seed2"),
-    ("5e-5", "exact", 0, "exactShares/demPerFluid10", None),
-    ("5e-5", "exact", 1, "replicates/exact_5e-5_seed1", "exactSeeds/seed1"),
-    ("1e-4", "sampled", 0, "voidFraction/voidFractiondivided", None),
-    ("1e-4", "exact", 0, "exactShares/demPerFluid20", None),
+    ("1e-5", "held", "sampled", 0, "defaults/demPerFluid2", None),
+    ("1e-5", "held", "exact", 0, "exactShares/demPerFluid2", None),
+    ("5e-5", "held", "sampled", 0, "defaults/demPerFluid10", None),
+    ("5e-5", "held", "sampled", 1, "replicates/sampled_5e-5_seed1", "defaultsSeeds/seed1"),
+    ("5e-5", "held", "sampled", 2, "replicates/sampled_5e-5_seed2", "defaultsSeeds/seed2"),
+    ("5e-5", "held", "exact", 0, "exactShares/demPerFluid10", None),
+    ("5e-5", "held", "exact", 1, "replicates/exact_5e-5_seed1", "exactSeeds/seed1"),
+    ("1e-4", "held", "sampled", 0, "voidFraction/voidFractiondivided", None),
+    ("1e-4", "held", "exact", 0, "exactShares/demPerFluid20", None),
+    ("5e-5", "demStep", "exact", 0, "dragUpdate/demPerFluid10", None),
+    ("1e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid20", None),
+    ("2e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid40", None),
+    ("2e-4", "demStep", "exact", 1, "dragUpdateSeed1/demPerFluid40", None),
+    ("2e-4", "demStep", "exact", 2, "dragUpdateSeed2/demPerFluid40", None),
+    ("3e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid60", None),
+    ("3e-4", "demStep", "exact", 1, "dragUpdateSeed1/demPerFluid60", None),
+    ("3e-4", "demStep", "exact", 2, "dragUpdateSeed2/demPerFluid60", None),
+    ("2e-4", "demStep cheap p", "exact", 0, "fluidCheap/demPerFluid40", None),
+    ("2e-4", "demStep cheap p", "exact", 1, "fluidCheapSeed1/demPerFluid40", None),
+    ("3e-4", "demStep cheap p", "exact", 0, "fluidCheap/demPerFluid60", None),
+    ("3e-4", "demStep cheap p", "exact", 1, "fluidCheapSeed1/demPerFluid60", None),
 ]
 REF = "1e-5"
 COMMENT = "vertical scene, alpha 0.16, 14 m/s, 5 s of gas flow; every run at the coupling " \
-    "steps 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate seeds)"
+    "steps 1e-5 to 3e-4 s (both share methods, replicate seeds; drag held over the coupling " \
+    "step or re-evaluated every DEM step)"
 
 
 def load(points, archive, rundir):
@@ -68,11 +86,20 @@ def main(argv):
     opt = ap.parse_args(argv[1:])
     runs = opt.runs or os.environ.get("GF_RUNS", os.path.join(HERE, "..", "..", "..", "runs"))
     rows = []
-    for step, shares, seed, archive, rd in RUNS:
+    missing = []
+    for step, variant, shares, seed, archive, rd in RUNS:
         path = os.path.join(runs, "trade", rd) if rd and not opt.from_points else None
-        m = load(opt.points, archive, path)
-        rows.append({"step": step, "shares": shares, "seed": seed, "source": archive,
+        try:
+            m = load(opt.points, archive, path)
+        except SystemExit as e:
+            # a stage not run yet: its points are left out, and said so
+            missing.append(archive)
+            continue
+        key = step if variant == "held" else "%s %s" % (step, variant)
+        rows.append({"step": key, "shares": shares, "seed": seed, "source": archive,
                      "Q": m["Q"], "profile": m["profile"]})
+    if missing:
+        print("pooledSteps.py: not run (left out): " + ", ".join(missing), file=sys.stderr)
     steps = []
     for r in rows:
         if r["step"] not in steps:
@@ -116,6 +143,9 @@ def main(argv):
                     "profileError: the mean profile's relative L2 error; runs: "
                     "coupling_step_pooled_runs.csv" % REF)
     lines = ["# Coupling step on replicate means (vertical scene, alpha 0.16, 14 m/s, 5 s)", "",
+             "Steps without a label hold the drag over the coupling step (before issue 17); "
+             "'demStep' re-evaluates it on every DEM step; 'cheap p': final pressure "
+             "tolerance 1e-6 and Gauss-Seidel smoothing instead of 1e-7 and DIC.", "",
              "Pooled within-step sd of one run's flow rate: %.4f kg/s (%.1f %% of the %s mean), "
              "%d degrees of freedom." % (sp, 100 * sp / ref["mean"], REF, dof), "",
              "| coupling step | runs | mean Q (kg/s) | Q err | its SE | mean-profile err | within 2 % / 5 % |",
@@ -126,6 +156,8 @@ def main(argv):
             o["step"], " (ref)" if o["step"] == REF else "", o["n"], o["Q"],
             100 * o["QError"], 100 * o["QError_se"], 100 * o["profileError"],
             "ref" if o["step"] == REF else ("yes" if ok else "no")))
+    if missing:
+        lines += ["", "Not run yet (left out): " + ", ".join(missing)]
     lines += ["", "Runs (Q kg/s): " + "; ".join("%s %s seed %d %.4f" % (
         r["step"], r["shares"], r["seed"], r["Q"]) for r in rows)]
     with open(os.path.join(res, "coupling_step_pooled.md"), "w") as fh:
