@@ -74,6 +74,38 @@ Foam::label Foam::granular::particleExchange::locate
                 return nb;
             }
         }
+        // Further than a neighbour (a coupling step longer than a cell's
+        // crossing time): walk across the face the point lies farthest
+        // outside of, a few cells at most; the octree search per particle
+        // tripled the locate stage at 3e-4 s in the vertical pipe
+        const labelList& own = mesh_.faceOwner();
+        const labelList& nei = mesh_.faceNeighbour();
+        const vectorField& Cf = mesh_.faceCentres();
+        label celli = hint;
+        for (label step = 0; step < 8; ++step)
+        {
+            label exitFace = -1;
+            scalar hMax = 0;
+            for (const label facei : mesh_.cells()[celli])
+            {
+                const scalar h = (p - Cf[facei]) & unitFaceNormals_[facei];
+                const scalar out = own[facei] == celli ? h : -h;
+                if (out > hMax)
+                {
+                    hMax = out;
+                    exitFace = facei;
+                }
+            }
+            if (exitFace < 0)
+            {
+                return celli;
+            }
+            if (!mesh_.isInternalFace(exitFace))
+            {
+                break;
+            }
+            celli = own[exitFace] == celli ? nei[exitFace] : own[exitFace];
+        }
     }
     // octree search (FACE_PLANES would search every cell)
     return mesh_.findCell(p);
