@@ -75,6 +75,7 @@ Foam::granular::granularCoupling::granularCoupling
     ),
     Fpending_(Zero),
     maxForceMismatch_(0),
+    maxRelaxation_(0),
     nClipped_(0),
     budget_(false)
 {
@@ -612,6 +613,7 @@ void Foam::granular::granularCoupling::evolve
         // SPEC eq. (1) on each DEM step by forward Euler: beyond
         // beta dt/m = 1 the particle overshoots the gas velocity
         const scalar relax = dem_->maxDragRelaxation();
+        maxRelaxation_ = max(maxRelaxation_, relax);
         if (relax > 1)
         {
             FatalErrorInFunction
@@ -707,6 +709,11 @@ void Foam::granular::granularCoupling::report() const
         << hwmSum << " MB (all " << Pstream::nProcs() << " ranks)" << endl;
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;
+    if (implicit_ && dragFollows_)
+    {
+        Info<< "Coupling: drag re-evaluated every DEM step, largest "
+            << "beta dt_DEM/m " << maxRelaxation_ << " (limit 1)" << endl;
+    }
     guards_.report();
 }
 

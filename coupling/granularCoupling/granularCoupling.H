@@ -97,6 +97,7 @@ class granularCoupling
 
     // Diagnostics
     scalar maxForceMismatch_;
+    scalar maxRelaxation_;        // largest beta dt_DEM / m of the run
     label nClipped_;
     autoPtr<OFstream> budgetFile_;
     bool budget_;
