@@ -133,6 +133,13 @@ void demEngine::enableCoupling() {
   int ifix = lmp_->modify->find_fix("cfdCouple");
   fix_ = dynamic_cast<LAMMPS_NS::FixCoupleGranular *>(lmp_->modify->fix[ifix]);
   fix_->init();
+  // An input without a run (the validation cases) leaves the per-atom
+  // arrays to LIGGGHTS' first set-up, which replaces them: the values the
+  // coupling wrote before it (the first coupling step's fluid force) were
+  // lost. A set-up of zero steps now, before any is written; it keeps the
+  // held totals of a restart for the first real run.
+  if (!lmp_->update->first_update)
+    command("run 0");
 }
 
 void demEngine::run(long n) {

@@ -108,8 +108,10 @@ void FixCoupleGranular::setup(int vflag) {
       if (t)
         t[i][k] = h[i][3 + k];
     }
-    // once: a later set-up without a hold (a new input command) recomputes
-    h[i][6] = 0.0;
+    // once: a later set-up without a hold (a new input command) recomputes;
+    // a set-up of zero steps keeps them for the run that follows
+    if (update->nsteps > 0)
+      h[i][6] = 0.0;
   }
 }
 

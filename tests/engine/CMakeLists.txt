@@ -90,3 +90,10 @@ add_test(NAME stability_forceModelsInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forceModelsInput.sh ${GF_WORK}/stability_forceModelsInput)
 set_tests_properties(stability_forceModelsInput PROPERTIES LABELS stability TIMEOUT 600
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# fix couple/granular's per-DEM-step drag through demEngine (no OpenFOAM)
+add_executable(coupleDragTests test_couple_drag.cpp
+               ${GF_ROOT}/coupling/demInterface/demEngine.cpp
+               ${GF_ROOT}/coupling/demInterface/fix_couple_granular.cpp)
+target_include_directories(coupleDragTests PRIVATE ${GF_ROOT}/coupling/demInterface)
+target_link_libraries(coupleDragTests PRIVATE granularPlugins GTest::gtest)
+gtest_discover_tests(coupleDragTests PROPERTIES LABELS unit)
