@@ -32,7 +32,8 @@ done <<'CASES'
 wall/electrostatic_constant -var elec 1
 wall/electrostatic_twowalls -var elec 2
 wall/electrostatic_constant+coulomb -var elec 3
-rolling/cdt_(pp+5_walls) -var roll 1
+rolling/cdt_(pp+5_walls,_law_own) -var roll 1
+rolling/cdt_(pp+5_walls,_law_relative) -var roll 2
 breakage/ghadiri_(no_events) -var brk 1
 all_three -var elec 1 -var roll 1 -var brk 1
 CASES

@@ -58,14 +58,51 @@ inline double coulombForce(double q1, double q2, double r) {
 
 // Rolling friction (doc/physics.md section 1): torque magnitude mu_r |f_cn|
 // with mu_r a length, clamped so that the torque alone cannot drive the
-// relative rolling rate |w_r| through zero within one step dt (I_eff the
-// inertia that the relative rate sees: I for a wall contact,
+// rate |w| it brakes through zero within one step dt (I_eff the inertia
+// that rate sees: law own I_i; law relative I for a wall contact,
 // I_i I_j/(I_i + I_j) for two particles).
 inline double rollingTorque(double muR, double fcn, double wRel, double iEff,
                             double dt) {
   const double t = muR * std::fabs(fcn);
   const double stop = iEff * std::fabs(wRel) / dt;
   return std::min(t, stop);
+}
+
+// SPEC section 1, law relative ("relative rolling"), one contact with unit
+// normal n: w_r = w_i - w_j (w_i at a wall) without its part along n,
+// torque on i of magnitude rollingTorque(mu_r, f_cn, |w_r,t|, I_eff, dt)
+// against w_r,t; j gets the opposite. Writes the torque on i into out and
+// returns its magnitude, or -1 when w_r,t = 0 (nothing applied).
+inline double relativeRollingTorque(double muR, double fcn, const double *wr,
+                                    const double *n, double iEff, double dt,
+                                    double *out) {
+  const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
+  const double wt[3] = {wr[0] - wn * n[0], wr[1] - wn * n[1],
+                        wr[2] - wn * n[2]};
+  const double wmag = std::sqrt(wt[0] * wt[0] + wt[1] * wt[1] + wt[2] * wt[2]);
+  if (wmag <= 0.0)
+    return -1.0;
+  const double t = rollingTorque(muR, fcn, wmag, iEff, dt);
+  for (int k = 0; k < 3; ++k)
+    out[k] = -(t * wt[k] / wmag);
+  return t;
+}
+
+// SPEC section 1, law own (the study's form): the contacts of particle i,
+// with elastic normal forces summing to fcnSum, each give mu_r |f_cn|
+// against i's own angular velocity w_i (w_i itself, all parallel), clamped
+// as a sum with i's own inertia I_i so that w_i cannot pass through zero
+// within a step. Writes the torque on i into out and returns its magnitude,
+// or -1 when w_i = 0.
+inline double ownRollingTorque(double muR, double fcnSum, const double *w,
+                               double inertia, double dt, double *out) {
+  const double wmag = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  if (wmag <= 0.0)
+    return -1.0;
+  const double t = rollingTorque(muR, fcnSum, wmag, inertia, dt);
+  for (int k = 0; k < 3; ++k)
+    out[k] = -(t * w[k] / wmag);
+  return t;
 }
 
 // Deceleration of a solid sphere rolling without slip under a constant

@@ -6,6 +6,7 @@
 #include "modify.h"
 #include "primitive_wall.h"
 #include "tri_mesh.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cmath>
@@ -84,38 +85,62 @@ int WallSet::count() const {
   return static_cast<int>(planes_.size() + primitive_.size() + meshes_.size());
 }
 
-void WallSet::primitiveContacts(const double *x, double r,
-                                std::vector<WallContact> &out) {
-  int key = 0;
-  for (const Plane &pl : planes_) {
-    // Planes are one-sided: the particle lives on the side the normal
-    // points to, which is how a user thinks of "the floor".
-    const double h = (x[0] - pl.p[0]) * pl.n[0] + (x[1] - pl.p[1]) * pl.n[1] +
-                     (x[2] - pl.p[2]) * pl.n[2];
-    if (r - h > 0.0) {
-      WallContact c = {r - h, {pl.n[0], pl.n[1], pl.n[2]}, {0, 0, 0}, 0, key};
-      out.push_back(c);
-    }
-    ++key;
+bool WallSet::planeContact(size_t p, const double *x, double r,
+                           WallContact &c) const {
+  // Planes are one-sided: the particle lives on the side the normal
+  // points to, which is how a user thinks of "the floor".
+  const Plane &pl = planes_[p];
+  const double h = (x[0] - pl.p[0]) * pl.n[0] + (x[1] - pl.p[1]) * pl.n[1] +
+                   (x[2] - pl.p[2]) * pl.n[2];
+  if (!(r - h > 0.0))
+    return false;
+  c = {r - h, {pl.n[0], pl.n[1], pl.n[2]}, {0, 0, 0}, 0, static_cast<int>(p)};
+  return true;
+}
+
+bool WallSet::primitiveContact(size_t w, const double *x, double r,
+                               WallContact &c) {
+  const Primitive &pw = primitive_[w];
+  double delta[3];
+  double xx[3] = {x[0], x[1], x[2]};
+  // LIGGGHTS returns the gap (negative on overlap) and the vector from the
+  // particle centre to the wall; most spheres are clear of a wall, so the
+  // gap is tested before the length is taken.
+  const double gap = pw.wall->resolveContact(xx, r, delta);
+  if (!(gap < 0.0))
+    return false;
+  const double len = std::sqrt(delta[0] * delta[0] + delta[1] * delta[1] +
+                               delta[2] * delta[2]);
+  if (!(len > 0.0))
+    return false;
+  c = {-gap,
+       {-delta[0] / len, -delta[1] / len, -delta[2] / len},
+       {0, 0, 0},
+       pw.type,
+       static_cast<int>(planes_.size() + w)};
+  return true;
+}
+
+int WallSet::primitiveCandidates(size_t w, const int *&list) {
+  if (lmp->update->setupflag) {
+    list = nullptr;
+    return atom->nlocal;
   }
-  for (const Primitive &w : primitive_) {
-    double delta[3];
-    double xx[3] = {x[0], x[1], x[2]};
-    // LIGGGHTS returns the gap (negative on overlap) and the vector from the
-    // particle centre to the wall.
-    const double gap = w.wall->resolveContact(xx, r, delta);
-    const double len = std::sqrt(delta[0] * delta[0] + delta[1] * delta[1] +
-                                 delta[2] * delta[2]);
-    if (gap < 0.0 && len > 0.0) {
-      WallContact c = {-gap,
-                       {-delta[0] / len, -delta[1] / len, -delta[2] / len},
-                       {0, 0, 0},
-                       w.type,
-                       key};
-      out.push_back(c);
-    }
-    ++key;
-  }
+  int *l = nullptr;
+  const int n = primitive_[w].wall->getNeighbors(l);
+  list = l;
+  return n;
+}
+
+int WallSet::primitiveContacts(const double *x, double r, WallContact *out) {
+  int n = 0;
+  for (size_t p = 0; p < planes_.size(); ++p)
+    if (planeContact(p, x, r, out[n]))
+      ++n;
+  for (size_t w = 0; w < primitive_.size(); ++w)
+    if (primitiveContact(w, x, r, out[n]))
+      ++n;
+  return n;
 }
 
 // Coplanar patches of a mesh (connected through shared edges, coplanar by
@@ -247,8 +272,16 @@ void WallSet::update(int groupbit) {
     meshContacts_[fill[f.first]++] = f.second;
 }
 
+// Appends the plane and primitive-wall contacts of a sphere to out.
+void WallSet::appendPrimitive(const double *x, double r,
+                              std::vector<WallContact> &out) {
+  const size_t from = out.size();
+  out.resize(from + planes_.size() + primitive_.size());
+  out.resize(from + primitiveContacts(x, r, out.data() + from));
+}
+
 void WallSet::contacts(int i, std::vector<WallContact> &out) {
-  primitiveContacts(atom->x[i], atom->radius[i], out);
+  appendPrimitive(atom->x[i], atom->radius[i], out);
   if (i + 1 >= static_cast<int>(first_.size()))
     return;
   const size_t from = out.size();
@@ -259,7 +292,7 @@ void WallSet::contacts(int i, std::vector<WallContact> &out) {
 
 void WallSet::contactsAt(const double *x, double r,
                          std::vector<WallContact> &out) {
-  primitiveContacts(x, r, out);
+  appendPrimitive(x, r, out);
   const size_t from = out.size();
   double xx[3] = {x[0], x[1], x[2]};
   WallContact c;

@@ -59,16 +59,77 @@ public:
   // Appends the contacts of owned atom i.
   void contacts(int i, std::vector<WallContact> &out);
   // update(), then fn(i, contact) for every wall contact of every owned
-  // atom i of the group.
+  // atom i of the group, in the order of contacts(i). Once per step for
+  // every atom: no vector is filled unless the atom has mesh contacts.
   template <class Fn> void forEachContact(int groupbit, Fn fn) {
     update(groupbit);
-    for (int i = 0; i < atom->nlocal; ++i) {
-      if (!(atom->mask[i] & groupbit))
+    double **x = atom->x;
+    double *radius = atom->radius;
+    int *mask = atom->mask;
+    const int nlocal = atom->nlocal;
+    const size_t nprim = planes_.size() + primitive_.size();
+    if (primBuf_.size() < nprim)
+      primBuf_.resize(nprim);
+    WallContact *buf = primBuf_.data();
+    const bool mesh = !first_.empty();
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit))
         continue;
-      scratch_.clear();
-      contacts(i, scratch_);
-      for (const WallContact &c : scratch_)
-        fn(i, c);
+      if (nprim > 0) {
+        const int n = primitiveContacts(x[i], radius[i], buf);
+        for (int k = 0; k < n; ++k)
+          fn(i, buf[k]);
+      }
+      if (mesh && first_[i + 1] > first_[i]) {
+        scratch_.assign(meshContacts_.begin() + first_[i],
+                        meshContacts_.begin() + first_[i + 1]);
+        keepDeepest(scratch_, 0);
+        for (const WallContact &c : scratch_)
+          fn(i, c);
+      }
+    }
+  }
+  // The contacts of forEachContact, wall by wall: the fix's planes, then
+  // each primitive wall, then the mesh contacts. Each atom receives its
+  // contacts in the order of contacts(i) (the order across atoms differs).
+  // A primitive wall is asked only about the atoms of LIGGGHTS' own
+  // candidate list of that wall (built by its fix wall/gran in pre_force
+  // after every neighbour build: the atoms within r + skin/2 of the wall,
+  // the ones its wall force is computed for), which holds every atom that
+  // can touch the wall before the next build. At set-up that list may not
+  // be built yet (a fix defined before the fix wall/gran), so all atoms are
+  // asked then.
+  template <class Fn> void forEachContactByWall(int groupbit, Fn fn) {
+    update(groupbit);
+    double **x = atom->x;
+    double *radius = atom->radius;
+    int *mask = atom->mask;
+    const int nlocal = atom->nlocal;
+    WallContact c;
+    for (size_t p = 0; p < planes_.size(); ++p)
+      for (int i = 0; i < nlocal; ++i)
+        if ((mask[i] & groupbit) && planeContact(p, x[i], radius[i], c))
+          fn(i, c);
+    for (size_t w = 0; w < primitive_.size(); ++w) {
+      const int *cand = nullptr;
+      const int n = primitiveCandidates(w, cand);
+      for (int k = 0; k < n; ++k) {
+        const int i = cand ? cand[k] : k;
+        if (i < nlocal && (mask[i] & groupbit) &&
+            primitiveContact(w, x[i], radius[i], c))
+          fn(i, c);
+      }
+    }
+    if (first_.empty())
+      return;
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit) || first_[i + 1] == first_[i])
+        continue;
+      scratch_.assign(meshContacts_.begin() + first_[i],
+                      meshContacts_.begin() + first_[i + 1]);
+      keepDeepest(scratch_, 0);
+      for (const WallContact &m : scratch_)
+        fn(i, m);
     }
   }
   // Appends the contacts of any sphere (not an atom: a piece being placed);
@@ -85,8 +146,17 @@ private:
     std::vector<int> patchOfId; // coplanar patch of each triangle id
   };
   void addPlane(const double *pn);
-  void primitiveContacts(const double *x, double r,
-                         std::vector<WallContact> &out);
+  // Writes the plane and primitive-wall contacts of a sphere into out (room
+  // for one per plane and primitive wall); returns their number.
+  int primitiveContacts(const double *x, double r, WallContact *out);
+  // The contact of a sphere with plane p or primitive wall w (false: none).
+  bool planeContact(size_t p, const double *x, double r, WallContact &c) const;
+  bool primitiveContact(size_t w, const double *x, double r, WallContact &c);
+  // The atoms to ask about primitive wall w: n of them in list (LIGGGHTS'
+  // candidate list), or list = NULL and atoms 0..n-1 (set-up).
+  int primitiveCandidates(size_t w, const int *&list);
+  void appendPrimitive(const double *x, double r,
+                       std::vector<WallContact> &out);
   double ***nodeVelocities(Mesh &m);
   bool meshContact(Mesh &m, int iTri, double *x, double r, double ***vNodes,
                    WallContact &c);
@@ -107,6 +177,7 @@ private:
   std::vector<WallContact> meshContacts_;
   std::vector<std::pair<int, WallContact>> found_;
   std::vector<WallContact> scratch_;
+  std::vector<WallContact> primBuf_;
 };
 
 } // namespace gfPlugins

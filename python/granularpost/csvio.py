@@ -51,6 +51,7 @@ UNITS = {
     "steadyOk": "-", "seBatches": "-", "n": "-", "pareto": "-", "chosen": "-",
     "speedup": "-", "voidFraction": "-", "voidFractionModel": "-", "ddtScheme": "-",
     "momentumCoupling": "-", "insertion": "-", "wallLambdaMode": "-",
+    "rollingLaw": "-",
     # time stamps and durations
     "start": "UTC", "end": "UTC", "segment_start": "UTC",
     "wall_time": "s", "wall_before": "s", "wall": "s", "cpu": "s",

@@ -84,6 +84,88 @@ TEST(RollingFriction, ClampNeverReversesWithinAStep) {
   EXPECT_EQ(L::rollingTorque(5e-5, 1.2e-4, 0.0, I, dt), 0.0);
 }
 
+// SPEC section 1, the two laws at a touching pair (normal n = x): sphere 1
+// spins at w1 = (0, 24, 32) 1/s, sphere 2 at rest; f_cn = k_n delta =
+// 5000 N/m x 1e-5 m, mu_r = 5e-5 m, so |T| = 2.5e-6 N m (clamp inactive:
+// I |w| / dt = 4e-5 N m for I = 1e-11 kg m^2, dt = 1e-5 s).
+TEST(RollingFriction, PairLawsClosedForm) {
+  const double n[3] = {1.0, 0.0, 0.0}, nj[3] = {-1.0, 0.0, 0.0};
+  const double w1[3] = {0.0, 24.0, 32.0}, w2[3] = {0.0, 0.0, 0.0};
+  const double I = 1e-11, dt = 1e-5, fcn = 5000.0 * 1e-5, T = 2.5e-6;
+  double t1[3], t2[3];
+  // own: only the spinning sphere is braked, -T w1/|w1|
+  EXPECT_NEAR(L::ownRollingTorque(5e-5, fcn, w1, I, dt, t1), T, 1e-20);
+  EXPECT_NEAR(t1[0], 0.0, 1e-20);
+  EXPECT_NEAR(t1[1], -T * 0.6, 1e-20);
+  EXPECT_NEAR(t1[2], -T * 0.8, 1e-20);
+  EXPECT_EQ(L::ownRollingTorque(5e-5, fcn, w2, I, dt, t2), -1.0);
+  // relative: both, equal and opposite (w_r = w1 - w2 on 1, w2 - w1 on 2)
+  const double wr[3] = {w1[0] - w2[0], w1[1] - w2[1], w1[2] - w2[2]};
+  const double wrj[3] = {-wr[0], -wr[1], -wr[2]};
+  EXPECT_NEAR(L::relativeRollingTorque(5e-5, fcn, wr, n, I / 2, dt, t1), T,
+              1e-20);
+  EXPECT_NEAR(L::relativeRollingTorque(5e-5, fcn, wrj, nj, I / 2, dt, t2), T,
+              1e-20);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(t1[k], -t2[k]) << k;
+  EXPECT_NEAR(t1[1], -T * 0.6, 1e-20);
+  EXPECT_NEAR(t1[2], -T * 0.8, 1e-20);
+}
+
+// The documented difference: own takes w_i itself, relative its part
+// tangential to the contact (w = (2, 3, 6) with n = x: (0, 3, 6)/sqrt(45)).
+TEST(RollingFriction, OwnUsesWItselfRelativeItsTangentialPart) {
+  const double n[3] = {1.0, 0.0, 0.0}, w[3] = {2.0, 3.0, 6.0};
+  const double T = 2.5e-6;
+  double to[3], tr[3];
+  L::ownRollingTorque(5e-5, 0.05, w, 1e-11, 1e-5, to);
+  L::relativeRollingTorque(5e-5, 0.05, w, n, 1e-11, 1e-5, tr);
+  EXPECT_NEAR(to[0], -T * 2.0 / 7.0, 1e-20);
+  EXPECT_NEAR(to[1], -T * 3.0 / 7.0, 1e-20);
+  EXPECT_NEAR(to[2], -T * 6.0 / 7.0, 1e-20);
+  EXPECT_EQ(tr[0], 0.0);
+  EXPECT_NEAR(tr[1], -T * 3.0 / std::sqrt(45.0), 1e-20);
+  EXPECT_NEAR(tr[2], -T * 6.0 / std::sqrt(45.0), 1e-20);
+}
+
+// A rigidly rotating cluster (w_i = w_j): relative gives nothing, own
+// n_c mu_r |f_cn| against w (a triangle: two contacts per sphere).
+TEST(RollingFriction, RigidClusterClosedForm) {
+  const double w[3] = {0.0, 0.0, 40.0};
+  const double n[3] = {0.5, std::sqrt(0.75), 0.0};
+  const double wr[3] = {w[0] - w[0], w[1] - w[1], w[2] - w[2]};
+  double t[3];
+  EXPECT_EQ(L::relativeRollingTorque(5e-5, 0.05, wr, n, 5e-12, 1e-5, t), -1.0);
+  EXPECT_NEAR(L::ownRollingTorque(5e-5, 2 * 0.05, w, 1e-11, 1e-5, t), 5e-6,
+              1e-20);
+  EXPECT_NEAR(t[2], -5e-6, 1e-20);
+}
+
+// Never past zero within a step, whatever the torque: own with the summed
+// normal force of many contacts and I_i; relative with I_eff =
+// I_i I_j / (I_i + I_j) for the pair's relative rate.
+TEST(RollingFriction, ClampNeverReversesEitherLaw) {
+  const double Ii = 1e-11, Ij = 3e-11, dt = 1e-5;
+  const double n[3] = {0.0, 0.0, 1.0};
+  for (double wz : {1e-6, 1e-2, 1.0, 30.0}) {
+    for (double fsum : {0.05, 0.5, 50.0}) {
+      const double w[3] = {wz, -0.5 * wz, 0.0};
+      double t[3];
+      L::ownRollingTorque(5e-5, fsum, w, Ii, dt, t);
+      for (int k = 0; k < 2; ++k)
+        EXPECT_GE((w[k] + dt * t[k] / Ii) * w[k], -1e-15 * w[k] * w[k])
+            << "own, w = " << wz << ", f = " << fsum;
+      const double wi[3] = {wz, 0.0, 0.0}, wj[3] = {-0.3 * wz, 0.0, 0.0};
+      const double wr[3] = {wi[0] - wj[0], 0.0, 0.0};
+      const double iEff = Ii * Ij / (Ii + Ij);
+      L::relativeRollingTorque(5e-5, fsum, wr, n, iEff, dt, t);
+      const double wi1 = wi[0] + dt * t[0] / Ii, wj1 = wj[0] - dt * t[0] / Ij;
+      EXPECT_GE((wi1 - wj1) * wr[0], -1e-15 * wr[0] * wr[0])
+          << "relative, w = " << wz << ", f = " << fsum;
+    }
+  }
+}
+
 TEST(RollingFriction, SphereDeceleration) {
   EXPECT_NEAR(L::rollingDeceleration(5e-5, 9.81, 1.4e-3), 0.25025510204081636,
               1e-15);

@@ -339,22 +339,268 @@ def c_roll_bend():
 
 def c_roll_match():
     a, _ = must_run('roll_groove.in', 'groove_builtin', builtin=1)
-    b, _ = must_run('roll_groove.in', 'groove_plugin', builtin=0)
-    ra, rb = thermo(a)[-1][1], thermo(b)[-1][1]
-    travel = max(r[2] for r in ra) - ra[0][2]
-    dx = max(abs(p[2] - q[2]) for p, q in zip(ra, rb))
-    # before the first reversal of the spin (where the plugin's clamp can
-    # act and LIGGGHTS' model cannot) the two must agree to round-off
-    first = next(i for i, r in enumerate(ra) if r[4] < 0)
-    dx0 = max(abs(p[2] - q[2]) for p, q in zip(ra[:first], rb[:first]))
-    check(travel > 1e-3 and dx < 0.01 * travel and dx0 < 1e-9 * travel,
-          'equal spheres: fix rolling/cdt mu_r vs built-in cdt '
-          'mu_r/r_eff: travel %.4e m, max |dx| %.2e m (< 1 %% of travel), '
-          'until first spin reversal (t = %.3f s) %.2e m' %
-          (travel, dx, ra[first][1], dx0))
-    xa, xb = ra[-1][2], rb[-1][2]
-    check(abs(xa - xb) < 0.01 * travel,
-          'equal spheres: rest position %.6e vs %.6e m' % (xa, xb))
+    ra = thermo(a)[-1][1]
+    for law in ('own', 'relative'):
+        b, _ = must_run('roll_groove.in', 'groove_plugin_' + law, builtin=0,
+                        law=law)
+        rb = thermo(b)[-1][1]
+        travel = max(r[2] for r in ra) - ra[0][2]
+        dx = max(abs(p[2] - q[2]) for p, q in zip(ra, rb))
+        # before the first reversal of the spin (where the plugin's clamp
+        # can act and LIGGGHTS' model cannot) the two must agree to
+        # round-off
+        first = next(i for i, r in enumerate(ra) if r[4] < 0)
+        dx0 = max(abs(p[2] - q[2]) for p, q in zip(ra[:first], rb[:first]))
+        check(travel > 1e-3 and dx < 0.01 * travel and dx0 < 1e-9 * travel,
+              'equal spheres, law %s: fix rolling/cdt mu_r vs built-in cdt '
+              'mu_r/r_eff: travel %.4e m, max |dx| %.2e m (< 1 %% of '
+              'travel), until first spin reversal (t = %.3f s) %.2e m' %
+              (law, travel, dx, ra[first][1], dx0))
+        xa, xb = ra[-1][2], rb[-1][2]
+        check(abs(xa - xb) < 0.01 * travel,
+              'equal spheres, law %s: rest position %.6e vs %.6e m' %
+              (law, xa, xb))
+
+
+# ------------------------------------------------------------- rolling laws
+# fix rolling/cdt law own | relative on spheres held in place (roll_spin.in).
+ROLL_R, ROLL_RHO, ROLL_KN, ROLL_MUR, ROLL_DT = 1.4e-3, 1123.0, 5000.0, 5e-5, \
+    1e-5
+ROLL_DELTA = 1e-5  # overlap of every contact, m
+
+
+def roll_inertia():
+    m = ROLL_RHO * math.pi / 6 * (2 * ROLL_R) ** 3
+    return 0.4 * m * ROLL_R ** 2
+
+
+def write_spin_data(path, atoms):
+    """atoms: [(x, y, z, wx, wy, wz, vx, vy, vz)]; LIGGGHTS data file of
+    equal spheres (diameter 2R, density rho) with these spins."""
+    with open(path, 'w') as f:
+        f.write('fix rolling/cdt law check (check_scene.py)\n\n%d atoms\n'
+                '1 atom types\n\n-0.01 0.01 xlo xhi\n-0.01 0.01 ylo yhi\n'
+                '-0.01 0.01 zlo zhi\n\nAtoms\n\n' % len(atoms))
+        for k, a in enumerate(atoms):
+            f.write('%d 1 %.17g %.17g %.17g %.17g %.17g\n' %
+                    (k + 1, 2 * ROLL_R, ROLL_RHO, a[0], a[1], a[2]))
+        f.write('\nVelocities\n\n')
+        for k, a in enumerate(atoms):
+            v = a[6:9] if len(a) > 6 else (0.0, 0.0, 0.0)
+            f.write('%d %.17g %.17g %.17g %.17g %.17g %.17g\n' %
+                    ((k + 1,) + tuple(v) + tuple(a[3:6])))
+
+
+def spin_run(name, atoms, law, nsteps=0):
+    d = os.path.join(ARGS.work, name)
+    os.makedirs(d, exist_ok=True)
+    data = os.path.join(d, 'spin.data')
+    write_spin_data(data, atoms)
+    _, d = must_run('roll_spin.in', name, data=data, law=law, nsteps=nsteps,
+                    mur=ROLL_MUR, kn=ROLL_KN)
+    return read_dump(os.path.join(d, 'spin.dump'))
+
+
+def roll_contacts(rows):
+    """Overlaps of the touching pairs, as the fix computes them."""
+    out = []
+    for a in range(len(rows)):
+        for b in range(a + 1, len(rows)):
+            ov = 2 * ROLL_R - dist(rows[a], rows[b])
+            if ov > 0:
+                out.append((a, b, ov))
+    return out
+
+
+def unit(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return [c / n for c in v]
+
+
+def expected_torques(rows, law):
+    """Closed forms of SPEC section 1 at each sphere: law own, sum over i's
+    contacts of mu_r k_n delta along -w_i/|w_i| (w_i itself); law relative,
+    per contact mu_r k_n delta along -(w_i - w_j)_t/|.|, t = tangential to
+    the contact normal, and the opposite on j. Clamp inactive (checked)."""
+    tq = [[0.0, 0.0, 0.0] for _ in rows]
+    w = [[r['omegax'], r['omegay'], r['omegaz']] for r in rows]
+    I = roll_inertia()
+    fsum = [0.0] * len(rows)
+    for a, b, ov in roll_contacts(rows):
+        t = ROLL_MUR * ROLL_KN * ov
+        if law == 'own':
+            fsum[a] += t
+            fsum[b] += t
+            continue
+        n = unit([rows[a][c] - rows[b][c] for c in 'xyz'])
+        wr = [w[a][k] - w[b][k] for k in range(3)]
+        wn = sum(wr[k] * n[k] for k in range(3))
+        wt = [wr[k] - wn * n[k] for k in range(3)]
+        if max(abs(c) for c in wt) == 0.0:
+            continue
+        assert t < 0.5 * I * math.sqrt(sum(c * c for c in wt)) / ROLL_DT
+        u = unit(wt)
+        for k in range(3):
+            tq[a][k] -= t * u[k]
+            tq[b][k] += t * u[k]
+    if law == 'own':
+        for a in range(len(rows)):
+            if fsum[a] > 0 and max(abs(c) for c in w[a]) > 0:
+                assert fsum[a] < I * math.sqrt(sum(c * c for c in w[a])) / \
+                    ROLL_DT
+                u = unit(w[a])
+                tq[a] = [-fsum[a] * c for c in u]
+    return tq
+
+
+def pair_atoms(w1, w2, v=False):
+    """Two touching spheres on the x axis, overlap ROLL_DELTA."""
+    h = ROLL_R - ROLL_DELTA / 2
+    return [(-h, 0.0, 0.0) + tuple(w1), (h, 0.0, 0.0) + tuple(w2)]
+
+
+def triangle_atoms(W, rigid_v=True):
+    """Three touching spheres (equilateral, overlap ROLL_DELTA) in the x-y
+    plane around the origin, all spinning at (0, 0, W); rigid_v: with the
+    velocities W z x r of a rigid rotation about the centre."""
+    s = 2 * ROLL_R - ROLL_DELTA
+    rc = s / math.sqrt(3)
+    out = []
+    for k in range(3):
+        a = 2 * math.pi * k / 3
+        x, y = rc * math.cos(a), rc * math.sin(a)
+        v = (-W * y, W * x, 0.0) if rigid_v else (0.0, 0.0, 0.0)
+        out.append((x, y, 0.0, 0.0, 0.0, W) + v)
+    return out
+
+
+def torque_check(label, frames, law, scale):
+    rows = frames[0]
+    exp = expected_torques(rows, law)
+    got = [[r['tqx'], r['tqy'], r['tqz']] for r in rows]
+    err = max(abs(got[a][k] - exp[a][k]) for a in range(len(rows))
+              for k in range(3))
+    check(err <= 1e-9 * scale,
+          '%s, law %s: torques %s N m vs closed form %s (max |diff| %.1e '
+          '<= 1e-9 mu_r k_n delta = %.1e)' %
+          (label, law, fmt_vecs(got), fmt_vecs(exp), err, 1e-9 * scale))
+    return got, exp
+
+
+def fmt_vecs(vs):
+    return '[' + ', '.join('(%.6g %.6g %.6g)' % tuple(v) for v in vs) + ']'
+
+
+def c_roll_laws():
+    """(a) one sphere of a touching pair spinning, the other at rest;
+    (b) a pair and a triangle turning as one rigid body (w_i = w_j):
+    torques after one force evaluation against the closed forms."""
+    T = ROLL_MUR * ROLL_KN * ROLL_DELTA
+    W = 40.0
+    for tag, w1 in (('w1 tangential (0, 24, 32)', (0.0, 24.0, 32.0)),
+                    ('w1 (2, 3, 6) W/7 with a part along the normal',
+                     tuple(W * c / 7 for c in (2.0, 3.0, 6.0)))):
+        for law in ('own', 'relative'):
+            f = spin_run('laws_pair_%s_%d' % (law, w1[0] != 0),
+                         pair_atoms(w1, (0.0, 0.0, 0.0)), law)
+            got, _ = torque_check('spinning pair, ' + tag, f, law, T)
+            m1 = math.sqrt(sum(c * c for c in got[0]))
+            m2 = math.sqrt(sum(c * c for c in got[1]))
+            if law == 'own':
+                check(m2 == 0.0 and abs(m1 - T) <= 1e-9 * T,
+                      'spinning pair, %s, law own: only the spinning sphere '
+                      'braked, |T1| = %.9e (mu_r k_n delta = %.9e), |T2| = '
+                      '%g' % (tag, m1, T, m2))
+            else:
+                opp = max(abs(got[0][k] + got[1][k]) for k in range(3))
+                check(abs(m1 - T) <= 1e-9 * T and opp <= 1e-12 * T,
+                      'spinning pair, %s, law relative: both braked, equal '
+                      'and opposite (|T1| = %.9e, |T1 + T2| = %.1e)' %
+                      (tag, m1, opp))
+    wr = tuple(W * c / 7 for c in (2.0, 3.0, 6.0))
+    for label, atoms, ncon in (
+            ('rigid pair w_i = w_j = (2, 3, 6) W/7', pair_atoms(wr, wr), 1),
+            ('rigid triangle w_i = (0, 0, W), v = w x r',
+             triangle_atoms(W), 2)):
+        for law in ('own', 'relative'):
+            f = spin_run('laws_rigid%d_%s' % (ncon, law), atoms, law)
+            got, _ = torque_check(label, f, law, T)
+            mags = [math.sqrt(sum(c * c for c in g)) for g in got]
+            if law == 'relative':
+                check(all(m == 0.0 for m in mags),
+                      '%s, law relative: no torque (max |T| = %g, exactly 0)'
+                      % (label, max(mags)))
+            else:
+                check(all(abs(m - ncon * T) <= 1e-9 * T for m in mags),
+                      '%s, law own: every sphere braked by %d x mu_r k_n '
+                      'delta = %.9e against w (|T| = %s)' %
+                      (label, ncon, ncon * T,
+                       ', '.join('%.9e' % m for m in mags)))
+
+
+def spin_series(frames, atom, axis):
+    steps = sorted(frames)
+    return [frames[s][atom][axis] for s in steps]
+
+
+def c_roll_clamp():
+    """The clamp never reverses a rotation: spheres held in place spin down
+    under rolling/cdt alone for 40 steps. Law own: w_i falls by
+    n_c mu_r k_n delta dt / I_i per step, then stops at 0 without
+    overshoot, however many contacts; law relative: w_1 - w_2 falls by
+    mu_r k_n delta dt (1/I_1 + 1/I_2) per step and stops at 0, w_1 + w_2
+    kept (equal and opposite torques)."""
+    I = roll_inertia()
+    T = ROLL_MUR * ROLL_KN * ROLL_DELTA
+    W = 50.0
+    nsteps = 40
+    cases = [
+        ('pair, sphere 1 spinning', 'own', pair_atoms((0, 0, W), (0, 0, 0)),
+         1),
+        ('triangle, all spinning', 'own', triangle_atoms(W, False), 2),
+        ('pair, sphere 1 spinning', 'relative',
+         pair_atoms((0, 0, W), (0, 0, 0)), 1),
+        ('triangle, all spinning', 'relative', triangle_atoms(W, False), 0),
+    ]
+    for label, law, atoms, ncon in cases:
+        f = spin_run('clamp_%s_%d' % (law, len(atoms)), atoms, law, nsteps)
+        w = [spin_series(f, a, 'omegaz') for a in range(len(atoms))]
+        if law == 'own':
+            rate = [w[a] for a in range(len(atoms)) if atoms[a][5] != 0]
+            dw = ncon * T * ROLL_DT / I
+            others = [w[a] for a in range(len(atoms)) if atoms[a][5] == 0]
+        else:
+            rate = [[p - q for p, q in zip(w[0], w[1])]] if ncon else w
+            dw = ncon * T * ROLL_DT * 2 / I
+            others = []
+        # steps in which the clamp cannot act: w - (n + 1) dw > 0
+        free = [n for n in range(nsteps + 1) if W - (n + 1) * dw > 0]
+        dev = max(abs(r[n] - (W - n * dw)) for r in rate for n in free)
+        low = min(min(r) for r in rate)
+        late = max(abs(v) for r in rate for v in r[-10:])
+        if ncon == 0:
+            check(all(v == W for r in rate for v in r),
+                  '%s, law relative (w_i = w_j): every w stays %g exactly '
+                  'over %d steps' % (label, W, nsteps))
+            continue
+        check(dev <= 1e-9 * W and len(free) >= 5,
+              '%s, law %s: constant spin-down %.6f 1/s per step over %d '
+              'steps (max |w - (w0 - n dw)| = %.1e <= 1e-9 w0)' %
+              (label, law, dw, len(free), dev))
+        check(low >= -1e-12 * W and late <= 1e-12 * W,
+              '%s, law %s: never reversed (min %.2e >= -1e-12 w0), at rest '
+              'after stopping (last 10 steps max |w| %.1e <= 1e-12 w0)' %
+              (label, law, low, late))
+        if others:
+            check(all(v == 0.0 for r in others for v in r),
+                  '%s, law own: the sphere at rest gets no torque and stays '
+                  'at w = 0 exactly' % label)
+        if law == 'relative':
+            s = [p + q for p, q in zip(w[0], w[1])]
+            drift = max(abs(v - W) for v in s)
+            check(drift <= 1e-12 * W,
+                  '%s, law relative: w_1 + w_2 = w0 kept (max drift %.1e)'
+                  % (label, drift))
 
 
 def write_tube_stl(path, R=0.025, H=0.045, n=48):
@@ -398,6 +644,10 @@ def heap_angle(rows, d=2.8e-3):
 
 
 def c_roll_heap():
+    """Run with law relative: under law own (the default) at mu_r = 2e-4 m
+    the 1110 spheres stand as an unconfined column after the tube is
+    lifted (flat top, no slope for heap_angle to fit), so this measure of
+    the angle of repose holds for the relative law only."""
     stl = os.path.join(ARGS.work, 'tube.stl')
     write_tube_stl(stl)
     murs = ('0', '5e-5', '2e-4')
@@ -410,7 +660,7 @@ def c_roll_heap():
         cmd = [ARGS.exe, '-in', os.path.join(ARGS.sdir, 'roll_heap.in'),
                '-log', os.path.join(d, 'log.lammps'), '-var', 'sdir',
                ARGS.sdir, '-var', 'out', d, '-var', 'stl', stl,
-               '-var', 'mur', m]
+               '-var', 'mur', m, '-var', 'law', 'relative']
         procs.append((m, d, subprocess.Popen(
             cmd, cwd=d, stdout=open(os.path.join(d, 'screen.txt'), 'w'),
             stderr=subprocess.STDOUT)))
@@ -663,6 +913,7 @@ BAD = [
     ('rolling/cdt', 'mu_r 5e-5', "'kn'"),
     ('rolling/cdt', 'mu_r 5e-5 kn pair kn_wall 1000', "'kn_wall'"),
     ('rolling/cdt', 'mu_r 5e-5 kn 5000 wall box 0 0 0 0 0 1 ', "'wall'"),
+    ('rolling/cdt', 'mu_r 5e-5 kn 5000 law spin', "'law'"),
     ('breakage/ghadiri', 'v_chip 13 v_frag 4', "'v_frag'"),
     ('breakage/ghadiri', 'coeff -2e-4', "'coeff'"),
     ('breakage/ghadiri', 'd_cut -1', "'d_cut'"),
