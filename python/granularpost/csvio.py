@@ -50,7 +50,7 @@ UNITS = {
     "source": "-", "shares": "-", "seed": "-", "returncode": "-", "segments": "-",
     "steadyOk": "-", "seBatches": "-", "n": "-", "pareto": "-", "chosen": "-",
     "speedup": "-", "voidFraction": "-", "voidFractionModel": "-", "ddtScheme": "-",
-    "momentumCoupling": "-", "insertion": "-", "wallLambdaMode": "-",
+    "momentumCoupling": "-", "insertion": "-", "wallLambdaMode": "-", "dampingMode": "-",
     # time stamps and durations
     "start": "UTC", "end": "UTC", "segment_start": "UTC",
     "wall_time": "s", "wall_before": "s", "wall": "s", "cpu": "s",
@@ -77,7 +77,7 @@ UNITS = {
     "rampInterval": "s", "d": "m", "rhoP": "kg/m3", "kn": "N/m", "rhoF": "kg/m3",
     "nuF": "m2/s", "inclination": "deg", "gravity": "m/s2", "wallLambda": "-",
     "wallDref": "m", "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",
-    "dtFluid": "s", "nDem": "-", "nProcs": "-",
+    "dtFluid": "s", "nDem": "-", "nProcs": "-", "damping": "N.s/m",
 }
 # columns named after a value: p_t<time> is the pressure at that time
 PATTERNS = [(re.compile(r"^p_t[-+0-9.eE]+$"), "Pa")]

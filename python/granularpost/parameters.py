@@ -15,7 +15,7 @@ A schema is a text file, one key a line (``//`` comments, ``#include
   needs a fresh run)
 
 A line ``family NAME`` selects the family's own cross-checks (the
-conveying pipes: the particles must fit the insertion lattice, a ramp needs
+conveying pipes: the particles must fit the random insertion, a ramp needs
 at least one step, the pressure average must start inside the run).
 
 Every problem is reported on one line naming the file, the key, the value
@@ -207,28 +207,28 @@ def validate(params_path, schema_path):
 # --------------------------------------------------------------------------
 # family cross-checks
 # --------------------------------------------------------------------------
+# the random insertion of the conveying pipes (granularpost.pipecase.packing,
+# random sequential addition without overlap) reaches this area fraction
+# of the centres' region quickly (its jamming limit is 0.547 in 2D)
+PACK_MAX = 0.45
+
+
 def conveying_capacity(p):
-    """How many particles DEM/in.insert's lattice can place: points at
-    (k + 1/2) 1.1 d, within d/2 of the walls and inside the DEM box; an
-    inletBlock fills the cross-section (columns across, rows along the
-    pipe), a bottomBed lies along the pipe (columns along, rows across)."""
-    d, sp = p["d"], 1.1 * p["d"]
-    if str(p.get("insertion", "bottomBed")) == "bottomBed":
-        span_cols, span_rows = p["pipeLength"], p["pipeWidth"]
-    else:
-        span_cols, span_rows = p["pipeWidth"], p["pipeLength"]
-    ncol = max(math.floor((span_cols - d / 2) / sp - 0.5 + 1e-9) + 1, 0)
-    nrow = max(math.floor(span_rows / sp - 0.5 + 1e-9) + 1, 0)
-    return ncol * nrow, ncol, nrow
+    """How many particles DEM/in.insert's random insertion can place: area
+    fraction PACK_MAX of the centres' region, (pipeLength - d) x
+    (pipeWidth - d)."""
+    d = float(p["d"])
+    return int(PACK_MAX * (float(p["pipeLength"]) - d) * (float(p["pipeWidth"]) - d)
+               / (math.pi * d * d / 4))
 
 
 def _conveying(p):
     err = []
-    cap, ncol, nrow = conveying_capacity(p)
+    cap = conveying_capacity(p)
     if p["nParticles"] > cap:
         err.append("keyword nParticles value %d: more than fit the pipe; allowed: at most %d "
-                   "(%d columns x %d rows of the insertion lattice at spacing 1.1 d for d %g, "
-                   "pipeWidth %g, pipeLength %g)" % (p["nParticles"], cap, ncol, nrow, p["d"],
+                   "(the random insertion up to area fraction %g of the pipe for d %g, "
+                   "pipeWidth %g, pipeLength %g)" % (p["nParticles"], cap, PACK_MAX, p["d"],
                                                      p["pipeWidth"], p["pipeLength"]))
     if p["d"] >= p["pipeWidth"]:
         err.append("keyword d value %g: not smaller than pipeWidth %g" % (p["d"], p["pipeWidth"]))

@@ -15,8 +15,12 @@ that depends on them (nothing else writes gravity or damping):
 * ``constant/g`` and ``DEM/in.scene`` (gravity, the insertion mode, wall
   electrostatics): the one place gravity is written for both solvers
 * ``DEM/in.params`` (the parameters as LIGGGHTS variables) and
-  ``DEM/in.damping`` (restitution -> damping per contact pair, SPEC section 1:
-  m_eff = m/2 particle-particle, m particle-wall)
+  ``DEM/in.damping`` (dampingMode perPair: restitution -> damping per contact
+  pair, SPEC section 1: m_eff = m/2 particle-particle, m particle-wall;
+  dampingMode single: the study's literal ``damping`` for every pair)
+* ``DEM/in.positions``: the seeded random insertion (random sequential
+  addition without overlap, ``packing``), and in ``DEM/in.scene`` whether
+  the settling has a temporary floor at the inlet end (insertion inletBlock)
 * ``0/U`` with plain values (the inlet: fixed, or the rampStart schedule), so
   ParaView's reader needs no expansion
 
@@ -69,6 +73,91 @@ def inlet_schedule(p):
         pts.append((a - shift - 1e-6, uprev))
         pts.append((a - shift, u))
     return pts
+
+
+# the seeded random insertion (SPEC 7: the settling makes a random packing,
+# not a lattice): centres placed one by one at uniform random positions in a
+# region, a position refused when it comes closer than (1 + PACK_GAP) d to
+# an earlier one (random sequential addition). The region is sized for the
+# area fraction PACK_FRACTION of the centres' region; parameters.PACK_MAX is
+# what the addition reaches quickly (its jamming limit is 0.547 in 2D), so
+# at most PACK_MAX (L - d) (W - d) / (pi d^2 / 4) particles fit the pipe
+# (parameters.conveying_capacity, checked before anything runs).
+PACK_FRACTION = 0.40
+PACK_MAX = parameters.PACK_MAX
+PACK_GAP = 0.01
+PACK_TRIES = 2000  # attempts per particle before giving up
+
+
+def packing_region(p):
+    """(x0, x1, y0, y1, fraction) of the insertion region of the particle
+    centres: insertion inletBlock a block across the pipe from the inlet end
+    (x = d/2 upwards, for the vertical pipe's temporary floor at x = 0),
+    bottomBed a layer along the whole pipe on the bottom wall (y = d/2
+    upwards); fraction is the region's area fraction of the particles."""
+    d, L, W, n = float(p["d"]), float(p["pipeLength"]), float(p["pipeWidth"]), int(p["nParticles"])
+    area = n * math.pi * d * d / 4
+    if p.get("insertion", "bottomBed") == "inletBlock":
+        span = min(L - d, area / (PACK_FRACTION * (W - d)))
+        return d / 2, d / 2 + span, d / 2, W - d / 2, area / (span * (W - d))
+    span = min(W - d, area / (PACK_FRACTION * (L - d)))
+    return d / 2, L - d / 2, d / 2, d / 2 + span, area / (span * (L - d))
+
+
+def packing_capacity(p):
+    """How many particles the random insertion places in the pipe."""
+    return parameters.conveying_capacity(p)
+
+
+def packing(p):
+    """Centres (x, y) of nParticles non-overlapping particles at random in
+    packing_region(p), from caseParameters seed (the same on any processor
+    count; another seed, another packing). ValueError when they do not fit."""
+    import random
+    x0, x1, y0, y1, _ = packing_region(p)
+    n, d = int(p["nParticles"]), float(p["d"])
+    dmin2 = ((1 + PACK_GAP) * d) ** 2
+    rng = random.Random("pipecase packing %d" % int(p.get("seed", 0)))
+    cell = (1 + PACK_GAP) * d
+    grid, out = {}, []
+    tries = 0
+    while len(out) < n:
+        tries += 1
+        if tries > PACK_TRIES * n:
+            raise ValueError("the random insertion placed only %d of nParticles %d in the "
+                             "region x %g..%g, y %g..%g m (lower nParticles)"
+                             % (len(out), n, x0, x1, y0, y1))
+        x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+        i, j = int(x // cell), int(y // cell)
+        if any((x - a) ** 2 + (y - b) ** 2 < dmin2
+               for di in (-1, 0, 1) for dj in (-1, 0, 1)
+               for a, b in grid.get((i + di, j + dj), ())):
+            continue
+        grid.setdefault((i, j), []).append((x, y))
+        out.append((x, y))
+    return out
+
+
+def damping(p):
+    """(etaPP, etaPW, text): the normal and tangential damping of the
+    particle-particle and particle-wall pairs and a line saying where they
+    come from. dampingMode perPair: restitution converted per pair by the
+    drop-test formula (m_eff = m/2 and m); single: the study's literal
+    eta, caseParameters damping, for every pair (SPEC 7: 0.35 N s/m for
+    e = 0.1), with the e it gives each pair."""
+    d, rho, k = float(p["d"]), float(p["rhoP"]), float(p["kn"])
+    m = restitution.sphere_mass(d, rho)
+    meff = {pair: restitution.effective_mass(m, pair) for pair in ("particle", "wall")}
+    if p.get("dampingMode", "perPair") == "single":
+        eta = float(p["damping"])
+        epp, epw = (restitution.e_from_eta(eta, meff[q], k) for q in ("particle", "wall"))
+        return eta, eta, ("dampingMode single: one damping %g N s/m for every pair (the "
+                          "study literal; restitution unused): e %.3g particle-particle, %.3g "
+                          "particle-wall" % (eta, epp, epw))
+    e = float(p["restitution"])
+    epp, epw = (restitution.eta_from_e(e, meff[q], k) for q in ("particle", "wall"))
+    return epp, epw, ("dampingMode perPair: restitution %g converted per pair (drop test): eta "
+                      "%.4g N s/m particle-particle, %.4g N s/m particle-wall" % (e, epp, epw))
 
 
 def _fmt(v):
@@ -150,21 +239,26 @@ def prepare(case, values=None, schema=None):
         else:
             params.append("variable %s string %s" % (k, v))
     _write(os.path.join(case, "DEM", "in.params"), "\n".join(params) + "\n")
-    d, rho, k, e = float(p["d"]), float(p["rhoP"]), float(p["kn"]), float(p["restitution"])
-    m = restitution.sphere_mass(d, rho)
-    eta = {pair: restitution.eta_from_e(e, restitution.effective_mass(m, pair), k)
-           for pair in ("particle", "wall")}
+    eta_pp, eta_pw, how = damping(p)
     _write(os.path.join(case, "DEM", "in.damping"),
-           "# restitution %s -> damping per contact pair (granularpost.restitution)\n"
-           "variable etaPP equal %.17g\nvariable etaPW equal %.17g\n"
-           % (_fmt(e), eta["particle"], eta["wall"]))
+           "# damping of the contact pairs (granularpost.pipecase, granularpost.restitution)\n"
+           "# %s\nvariable etaPP equal %.17g\nvariable etaPW equal %.17g\n"
+           "print \"damping: %s\"\n" % (how, eta_pp, eta_pw, how))
+    pos = packing(p)
+    x0, x1, y0, y1, frac = packing_region(p)
+    _write(os.path.join(case, "DEM", "in.positions"),
+           "# %d particles at random without overlap, seed %d, in x %.6g..%.6g y %.6g..%.6g m "
+           "(area fraction %.3f; granularpost.pipecase.packing)\n"
+           % (len(pos), int(p.get("seed", 0)), x0, x1, y0, y1, frac)
+           + "".join("create_atoms 1 single %.10g %.10g %.10g units box\n"
+                     % (x, y, float(p["d"]) / 2) for x, y in pos))
     gmag = math.sqrt(gx * gx + gy * gy)
     gline = ("fix             grav all gravity %.17g vector %.17g %.17g 0\n"
              % (gmag, gx / gmag, gy / gmag)) if gmag > 0 else ""
     _write(os.path.join(case, "DEM", "in.scene"),
            "# gravity, insertion and wall electrostatics of this run (granularpost.pipecase)\n"
            + gline
-           + "variable insertBed equal %d\n" % (1 if p["insertion"] == "bottomBed" else 0)
+           + "variable settleFloor equal %d\n" % (1 if p["insertion"] == "inletBlock" else 0)
            + electrostatics(p))
     _write(os.path.join(case, "0", "U"), u_field(p))
     return p
@@ -174,7 +268,9 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     case = argv[0] if argv else "."
     try:
-        prepare(case)
+        p = prepare(case)
+        # the run log says which damping runs (the DEM log prints it too)
+        print("%s: damping: %s" % (os.path.basename(os.path.abspath(case)), damping(p)[2]))
     except (OSError, ValueError, KeyError) as e:
         sys.stderr.write("%s\n" % e)
         return 2

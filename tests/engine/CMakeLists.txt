@@ -90,3 +90,11 @@ add_test(NAME stability_forceModelsInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forceModelsInput.sh ${GF_WORK}/stability_forceModelsInput)
 set_tests_properties(stability_forceModelsInput PROPERTIES LABELS stability TIMEOUT 600
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the conveying start-up (SPEC 7, issue 19): seeded random insertion, the
+# vertical pipe's temporary floor during the settling and gone at the gas
+# start (and after a restart), one contact network of >= 95 % of the
+# particles, not a lattice, another seed another packing
+add_test(NAME tutorial_startupPacking
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startupPacking.sh ${GF_WORK}/tutorial_startupPacking)
+set_tests_properties(tutorial_startupPacking PROPERTIES LABELS tutorial TIMEOUT 1200
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT};PYTHONPATH=${GF_ROOT}/python")

@@ -133,10 +133,11 @@ class TestParameters(_util.TmpDirCase):
         self.one_error("inclination", "120", "out of range", edits={"inclination": "120"})
 
     def test_too_many_particles(self):
-        # the insertion lattice holds 13 x 325 in the vertical pipe: 4225
-        e = self.one_error("nParticles", "5000", "at most 4225", edits={"nParticles": "5000"})
+        # the random insertion fills at most area fraction 0.45 of the
+        # centres' region (0.9972 x 0.0372 m): 2711 particles of d 2.8 mm
+        e = self.one_error("nParticles", "2712", "at most 2711", edits={"nParticles": "2712"})
         self.assertIn("more than fit", e)
-        _, err = self.check(edits={"nParticles": "4225"})
+        _, err = self.check(edits={"nParticles": "2711"})
         self.assertEqual(err, [])
 
     def test_ramp_without_steps(self):

@@ -184,7 +184,8 @@ def main(rundir, out, indir=None):
                  "--title", "%s pipe: flow regimes (doc/physics.md section 7 %s)"
                  % (fam, "A" if fam == "vertical" else "B"))
     # sensitivity: the swept points plus the base point of the vertical
-    # sweep (1000 particles, 14 m/s, friction 0.3, restitution 0.9)
+    # sweep (1000 particles, 14 m/s, friction 0.3, the base restitution: 0.1 since
+    # issue 19, 0.9 in the committed results)
     base = [r for r in table.get("vertical", [])
             if r.get("status") == "done" and float(r["nParticles"]) == 1000
             and float(r["Ugas"]) == 14]

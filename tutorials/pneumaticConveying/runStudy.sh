@@ -61,7 +61,7 @@ for s in $stages; do
     friction)
         sweep friction $V --run-dir "$runs/friction" $B --set friction=0.4,0.5,0.6,0.8 --set endTime=10 ;;
     restitution)
-        sweep restitution $V --run-dir "$runs/restitution" $B --set restitution=0.1,0.2,0.3,1.0 \
+        sweep restitution $V --run-dir "$runs/restitution" $B --set restitution=0.2,0.3,0.9,1.0 \
             --set endTime=10 ;;
     horizontal)
         sweep horizontal $H --run-dir "$runs/horizontal" --set nParticles=500,1000,1500,2000 \
