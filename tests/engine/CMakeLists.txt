@@ -97,3 +97,11 @@ add_executable(coupleDragTests test_couple_drag.cpp
 target_include_directories(coupleDragTests PRIVATE ${GF_ROOT}/coupling/demInterface)
 target_link_libraries(coupleDragTests PRIVATE granularPlugins GTest::gtest)
 gtest_discover_tests(coupleDragTests PROPERTIES LABELS unit)
+# the conveying start-up (SPEC 7, issue 19): seeded random insertion, the
+# vertical pipe's temporary floor during the settling and gone at the gas
+# start (and after a restart), one contact network of >= 95 % of the
+# particles, not a lattice, another seed another packing
+add_test(NAME tutorial_startupPacking
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startupPacking.sh ${GF_WORK}/tutorial_startupPacking)
+set_tests_properties(tutorial_startupPacking PROPERTIES LABELS tutorial TIMEOUT 1200
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT};PYTHONPATH=${GF_ROOT}/python")
