@@ -52,6 +52,7 @@ Foam::granular::granularCoupling::granularCoupling
     pairing_(dict_),
     implicit_(true),
     dragFollows_(true),
+    dropDdtEps_(false),
     rho_(0),
     nu_(0),
     g_(Zero),
@@ -79,6 +80,7 @@ Foam::granular::granularCoupling::granularCoupling
     budget_(false)
 {
     readMomentumCoupling();
+    readDiagnostics();
     readFluidProperties();
     selectForces();
     startDEM();
@@ -116,6 +118,69 @@ void Foam::granular::granularCoupling::readMomentumCoupling()
             << "Unknown dragUpdate " << du << nl << nl
             << "Valid dragUpdate entries are :" << nl
             << "2(demStep couplingStep)" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::granular::granularCoupling::readDiagnostics()
+{
+    dropDdtEps_ = false;
+    if (!dict_.found("diagnostics"))
+    {
+        return;
+    }
+    if (!dict_.isDict("diagnostics"))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword diagnostics must be a dictionary, e.g."
+            << " diagnostics { dropDdtVoidFraction no; }"
+            << exit(FatalIOError);
+    }
+    const dictionary& d = dict_.subDict("diagnostics");
+    // a misspelt switch must not leave the run silently correct
+    const wordList known({"dropDdtVoidFraction"});
+    for (const entry& e : d)
+    {
+        if (!known.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(d)
+                << "Unknown diagnostics entry " << e.keyword() << nl << nl
+                << "Valid diagnostics entries are :" << nl << known
+                << exit(FatalIOError);
+        }
+    }
+    if (d.found("dropDdtVoidFraction"))
+    {
+        const wordList no({"no", "off", "false"});
+        const wordList yes({"yes", "on", "true"});
+        ITstream& is = d.lookup("dropDdtVoidFraction");
+        const token tok(is);
+        const word v(tok.isWord() ? tok.wordToken() : word("?"));
+        const bool one = !is.nRemainingTokens();
+        if (one && tok.isWord() && yes.found(v))
+        {
+            dropDdtEps_ = true;
+        }
+        else if (!(one && tok.isWord() && no.found(v)))
+        {
+            FatalIOErrorInFunction(d)
+                << "Unknown diagnostics dropDdtVoidFraction " << tok << nl
+                << nl << "Valid dropDdtVoidFraction entries are :" << nl
+                << "6(no yes off on false true)" << exit(FatalIOError);
+        }
+    }
+    if (dropDdtEps_)
+    {
+        WarningInFunction
+            << nl
+            << "    DIAGNOSTIC RUN, NOT THE CORRECT EQUATION: "
+            << "diagnostics { dropDdtVoidFraction yes; }" << nl
+            << "    drops d(voidfraction)/dt from the pressure equation: the "
+            << "fluid solves div(phi) = 0" << nl
+            << "    instead of SPEC eq. (3), d(eps)/dt + div(eps U) = 0, so "
+            << "moving particles do not" << nl
+            << "    displace the gas. For testing a hypothesis only; its "
+            << "results are not physics." << nl << endl;
     }
 }
 
@@ -260,6 +325,11 @@ void Foam::granular::granularCoupling::checkTimeSteps()
         << ", pressureGradientForce "
         << Switch(pairing_.has("pressureGradient"))
         << ", buoyancy " << Switch(pairing_.has("buoyancy")) << nl
+        << "Coupling: continuity "
+        << (dropDdtEps_
+            ? "div(phi) = 0 (DIAGNOSTIC dropDdtVoidFraction: d(eps)/dt "
+              "dropped, not SPEC eq. 3)"
+            : "d(eps)/dt + div(phi) = 0 (SPEC eq. 3)") << nl
         << "Coupling: forceModels (";
     forAll(forces_, i)
     {
@@ -708,6 +778,12 @@ void Foam::granular::granularCoupling::report() const
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;
     guards_.report();
+    if (dropDdtEps_)
+    {
+        Info<< "Coupling: DIAGNOSTIC run (dropDdtVoidFraction yes): the "
+            << "continuity equation lacked d(eps)/dt; not the correct "
+            << "equation" << endl;
+    }
 }
 
 

@@ -22,6 +22,10 @@ Description
     Entries (constant/couplingProperties):
         momentumCoupling  implicit;     // explicit
         dragUpdate        demStep;      // couplingStep: drag held
+        diagnostics                     // deliberately wrong equations,
+        {                               // to test hypotheses; never physics
+            dropDdtVoidFraction no;     // yes: continuity div(phi) = 0
+        }                               // without d(eps)/dt (a warning)
 
     The parts:
       couplingPairing  modelType / forceModels: the particle forces and the
@@ -69,6 +73,9 @@ class granularCoupling
     couplingPairing pairing_;
     bool implicit_;
     bool dragFollows_;
+    //- diagnostics { dropDdtVoidFraction yes; }: the pressure equation
+    //  without d(eps)/dt (not SPEC eq. 3; the gas is not displaced)
+    bool dropDdtEps_;
     scalar rho_;
     scalar nu_;
     vector g_;
@@ -107,6 +114,11 @@ class granularCoupling
         //- momentumCoupling implicit | explicit, dragUpdate demStep |
         //  couplingStep
         void readMomentumCoupling();
+
+        //- diagnostics { dropDdtVoidFraction no; }: unknown entries and
+        //  values refused with the valid ones; on, a warning that the run
+        //  does not solve SPEC eq. (3)
+        void readDiagnostics();
 
         //- rho, nu (constant/transportProperties), g (constant/g)
         void readFluidProperties();
@@ -156,6 +168,9 @@ public:
     //- Fluid-side switches for the solver: the pairing's pressure form
     bool epsGradP() const { return pairing_.epsGradP(); }
     bool fluidGravity() const { return pairing_.fluidGravity(); }
+    //- The continuity equation keeps d(eps)/dt (false only for the
+    //  diagnostic dropDdtVoidFraction yes)
+    bool ddtVoidFraction() const { return !dropDdtEps_; }
     const vector& g() const { return g_; }
     scalar rho() const { return rho_; }
     scalar nu() const { return nu_; }

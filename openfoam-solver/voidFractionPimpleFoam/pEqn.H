@@ -1,4 +1,8 @@
-// SPEC eq. (3): d(eps)/dt + div(eps U) = 0 closes the pressure.
+// SPEC eq. (3): d(eps)/dt + div(eps U) = 0 closes the pressure. The
+// diagnostic dropDdtVoidFraction (couplingProperties diagnostics) drops
+// d(eps)/dt: div(phi) = 0, the gas not displaced by moving particles (not
+// the correct equation; the solver warns at start)
+const scalar ddtEpsFactor = coupling.ddtVoidFraction() ? 1 : 0;
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
@@ -27,7 +31,7 @@ while (pimple.correctNonOrthogonal())
     (
         fvm::laplacian(epsf*Dp, p)
      ==
-        fvc::div(phiHbyA) + fvc::ddt(voidfraction)
+        fvc::div(phiHbyA) + ddtEpsFactor*fvc::ddt(voidfraction)
     );
     pEqn.setReference(pRefCell, pRefValue);
     pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
@@ -40,7 +44,8 @@ while (pimple.correctNonOrthogonal())
 }
 
 {
-    volScalarField contErr(fvc::ddt(voidfraction) + fvc::div(phi));
+    // the error of the equation solved (with the diagnostic: div(phi))
+    volScalarField contErr(ddtEpsFactor*fvc::ddt(voidfraction) + fvc::div(phi));
     sumLocalContErr = runTime.deltaTValue()*
         mag(contErr)().weightedAverage(mesh.V()).value();
     const scalar globalContErr = runTime.deltaTValue()*

@@ -11,10 +11,11 @@ line, one name per quantity), plots, synthetic (synthetic fields for
 tests), restitution (restitution <-> damping), references (the validation
 targets), sweeprun and
 tradestudy (sweeps and trade studies). Scene families: profiles, regime,
-pipeline and headline (conveying pipes), fluidizedbed (liquid beds).
+pipeline, headline and continuity (conveying pipes; continuity: the
+bound on Q*), fluidizedbed (liquid beds).
 Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 
-__all__ = ["casecopy", "caseio", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
+__all__ = ["casecopy", "caseio", "continuity", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
            "parameters", "pipecase", "pipeline", "plots", "profiles", "references", "regime",
            "restitution", "runrecord", "series", "stats", "sweeprun", "synthetic",
            "tradestudy"]

@@ -70,6 +70,10 @@ UNITS = {
     "porosity": "-", "porosityError": "-",
     # the other figures of a run's metrics.json
     "steady": "-", "phiMean": "-", "phiProfile": "-",
+    # the continuity bound (granularpost.continuity; results/continuity.csv)
+    "phiPipe": "-", "QstarBound": "-", "aboveContinuityBound": "-",
+    "framesAboveLocalContinuityBound": "-", "aboveLocalContinuityBound": "-",
+    "s0": "m/s", "QstarBoundLocal": "-", "aboveLocal": "-",
     # caseParameters keys a sweep varies (the conveying schema's units)
     "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-",
     "rollingFriction": "m", "settleTime": "s", "endTime": "s", "writeInterval": "s",
@@ -77,7 +81,7 @@ UNITS = {
     "rampInterval": "s", "d": "m", "rhoP": "kg/m3", "kn": "N/m", "rhoF": "kg/m3",
     "nuF": "m2/s", "inclination": "deg", "gravity": "m/s2", "wallLambda": "-",
     "wallDref": "m", "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",
-    "dtFluid": "s", "nDem": "-", "nProcs": "-",
+    "dtFluid": "s", "nDem": "-", "nProcs": "-", "dropDdtVoidFraction": "-",
 }
 # columns named after a value: p_t<time> is the pressure at that time
 PATTERNS = [(re.compile(r"^p_t[-+0-9.eE]+$"), "Pa")]

@@ -1,6 +1,8 @@
 """The figures a conveying run reports next to its PASS/FAIL line, from
 ``results/summary.json``: the steady solid flow rate with its standard
-error, Q*, the regime, and whether a steady state was reached. A mean over
+error, Q*, the continuity bound 1/(1 - phi) and the local one (an 'ABOVE
+CONTINUITY BOUND' line for each exceeded), the regime, and whether a steady
+state was reached. A mean over
 a run that never became steady is labelled so, never as the steady value.
 
     python3 -m granularpost.headline CASE      (exit 1 without a summary)
@@ -10,6 +12,8 @@ import json
 import math
 import os
 import sys
+
+from . import continuity
 
 
 def _f(x):
@@ -32,6 +36,9 @@ def headline(summary):
                      "Q* %.4g (not a steady-state figure; run longer)" % (q, se, qs))
     if st.get("warning"):
         lines.append("  steady-state note: %s" % st["warning"])
+    # SPEC 7: every result against the continuity bound (ABOVE CONTINUITY
+    # BOUND lines when exceeded)
+    lines.extend(continuity.lines(summary.get("continuity")))
     lines.append("  regime: %s" % regime)
     pr = summary.get("pressure") or {}
     if "dp_inlet_outlet" in pr:

@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from . import caseio, metrics, plots, profiles, regime, series, stats
+from . import caseio, continuity, metrics, plots, profiles, regime, series, stats
 
 
 def _json_default(o):
@@ -102,6 +102,29 @@ def flow_rate_step(case, outdir=None, ugas=None, method="mser", n_batches=20,
                          title="%s: solid flow rate" % os.path.basename(case.path))
     write_json(os.path.join(out, "steady_state.json"), st)
     return ser, st
+
+
+def continuity_step(case, ser, st, outdir=None, t_start=None):
+    """The continuity bound (granularpost.continuity): the mean Q* against
+    1/(1 - phi), every frame's Q*(t) against 1 + s0(t)/U. Writes
+    continuity.csv; returns the check's dict."""
+    out = case.outdir(outdir)
+    t0 = float(case.params.get("settleTime", 0.0)) if t_start is None else t_start
+    cs = continuity.series(case.frames, case.geom, ser["Qstar"], ser["Ugas"])
+    c = continuity.check(cs, st.get("mean_star"), st.get("se_star"), index=st.get("index"),
+                         t_start=t0)
+    c["steady"] = bool(st.get("ok")) and st.get("index") is not None
+    plots.write_csv(os.path.join(out, "continuity.csv"),
+                    ["time", "Qstar", "phi", "QstarBound", "s0", "QstarBoundLocal",
+                     "aboveLocal"],
+                    zip(cs["time"], cs["Qstar"], cs["phi"], cs["bound"], cs["s0"],
+                        cs["bound_local"], cs["above_local"].astype(int)),
+                    header_comment="continuity bound (doc/physics.md): QstarBound = 1/(1 - "
+                    "phi), phi the solid volume fraction of the pipe; QstarBoundLocal = 1 + "
+                    "s0/Ugas, s0 the solids' superficial axial velocity through the periodic "
+                    "plane (slab of %g m); aboveLocal = 1 where Qstar > QstarBoundLocal"
+                    % cs["h"])
+    return c
 
 
 def concentration_step(case, outdir=None, t_start=None, n_strips=20, split=True):
@@ -197,6 +220,9 @@ def postprocess(case_path, outdir=None, dt=None, render=False, rho=None,
     log("flow rate: steady from t = %.4g s, Q = %.5g +/- %.2g kg/s (Q* = %.4g +/- %.2g) %s"
         % (st["t_steady"], st["mean"], st["se"], st.get("mean_star", float("nan")),
            st.get("se_star", float("nan")), st["warning"]))
+    summary["continuity"] = continuity_step(case, ser, st, out)
+    for line in continuity.lines(summary["continuity"]):
+        log(line.strip())
     prof = concentration_step(case, out, t_start=t_dev, n_strips=n_strips)
     summary["concentration"] = {"n_frames": prof["n_frames"], "t_from": prof["t_first"],
                                 "phi_mean": float(np.mean(prof["phi"]))}
@@ -264,6 +290,19 @@ def write_metrics(out, case, summary, prof):
                                     "parallel to the axis, time-averaged from tSteady"),
         "phiMean": metrics.entry(float(np.mean(prof["phi"])), "-", "mean solid volume fraction"),
     }
+    c = summary.get("continuity")
+    if c:
+        m["phiPipe"] = metrics.entry(c["phi"], "-", "mean solid volume fraction of the pipe "
+                                     "(solid volume / L W d) over the frames of Qstar's mean")
+        m["QstarBound"] = metrics.entry(c["bound"], "-", "continuity bound on Qstar, 1/(1 - "
+                                        "phiPipe) (doc/physics.md)")
+        m["aboveContinuityBound"] = metrics.entry(c["above"], "-", "Qstar above QstarBound")
+        m["framesAboveLocalContinuityBound"] = metrics.entry(
+            c["frames_above_local"], "-", "frames (of %d with gas flow) whose Qstar(t) is above "
+            "the local bound 1 + s0(t)/Ugas, s0 the solids' flux through the periodic plane"
+            % c["frames"])
+        m["aboveLocalContinuityBound"] = metrics.entry(c["above_local"], "-", "any frame above "
+                                                       "the local continuity bound")
     pr = summary.get("pressure", {})
     if "dp_inlet_outlet" in pr:
         m["dp"] = metrics.entry(pr["dp_inlet_outlet"], "Pa", "pressure drop inlet - outlet (%s)"

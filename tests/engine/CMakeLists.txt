@@ -20,6 +20,12 @@ if(EXISTS ${GF_TUT}/validation/dropTest/Allrun)
   gf_case_test(validation_dropTest validation 600
                ${GF_TUT}/validation/dropTest)
 endif()
+# the continuity equation's displacement term (d eps/dt): a layer of beads
+# moved at a prescribed speed through gas at rest in a closed-bottom column,
+# face fluxes against the closed form; with the diagnostic
+# dropDdtVoidFraction yes they are zero (seconds)
+gf_case_test(validation_pistonColumn validation 300
+             ${GF_TUT}/validation/pistonColumn)
 gf_case_test(tutorial_verticalPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/verticalPipe
              settleTime=0.05 endTime=0.02 writeInterval=0.01)
