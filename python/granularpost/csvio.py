@@ -71,6 +71,10 @@ UNITS = {
     "porosity": "-", "porosityError": "-",
     # the other figures of a run's metrics.json
     "steady": "-", "phiMean": "-", "phiProfile": "-",
+    # the continuity bound (granularpost.continuity; results/continuity.csv)
+    "phiPipe": "-", "QstarBound": "-", "aboveContinuityBound": "-",
+    "framesAboveLocalContinuityBound": "-", "aboveLocalContinuityBound": "-",
+    "s0": "m/s", "QstarBoundLocal": "-", "aboveLocal": "-",
     # caseParameters keys a sweep varies (the conveying schema's units)
     "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-",
     "rollingFriction": "m", "settleTime": "s", "endTime": "s", "writeInterval": "s",
@@ -79,6 +83,7 @@ UNITS = {
     "nuF": "m2/s", "inclination": "deg", "gravity": "m/s2", "wallLambda": "-",
     "wallDref": "m", "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",
     "dtFluid": "s", "nDem": "-", "nProcs": "-", "damping": "N.s/m",
+    "dropDdtVoidFraction": "-",
 }
 # columns named after a value: p_t<time> is the pressure at that time
 PATTERNS = [(re.compile(r"^p_t[-+0-9.eE]+$"), "Pa")]
