@@ -49,14 +49,12 @@ RUNS = [
     ("1e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid20", None),
     ("2e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid40", None),
     ("2e-4", "demStep", "exact", 1, "dragUpdateSeed1/demPerFluid40", None),
-    ("2e-4", "demStep", "exact", 2, "dragUpdateSeed2/demPerFluid40", None),
     ("3e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid60", None),
     ("3e-4", "demStep", "exact", 1, "dragUpdateSeed1/demPerFluid60", None),
-    ("3e-4", "demStep", "exact", 2, "dragUpdateSeed2/demPerFluid60", None),
+    ("5e-5", "demStep cheap p", "exact", 0, "fluidCheap/demPerFluid10", None),
+    ("5e-5", "demStep cheap p", "exact", 1, "fluidCheapSeed1/demPerFluid10", None),
     ("2e-4", "demStep cheap p", "exact", 0, "fluidCheap/demPerFluid40", None),
-    ("2e-4", "demStep cheap p", "exact", 1, "fluidCheapSeed1/demPerFluid40", None),
     ("3e-4", "demStep cheap p", "exact", 0, "fluidCheap/demPerFluid60", None),
-    ("3e-4", "demStep cheap p", "exact", 1, "fluidCheapSeed1/demPerFluid60", None),
 ]
 REF = "1e-5"
 COMMENT = "vertical scene, alpha 0.16, 14 m/s, 5 s of gas flow; every run at the coupling " \
@@ -152,13 +150,14 @@ def main(argv):
              "|---|---|---|---|---|---|---|"]
     for o in out:
         ok = abs(o["QError"]) < 0.02 and o["profileError"] < 0.05
-        lines.append("| %s s%s | %d | %.4f | %+.2f %% | %.2f %% | %.2f %% | %s |" % (
-            o["step"], " (ref)" if o["step"] == REF else "", o["n"], o["Q"],
+        label = o["step"].replace(" ", " s, ", 1) if " " in o["step"] else o["step"] + " s"
+        lines.append("| %s%s | %d | %.4f | %+.2f %% | %.2f %% | %.2f %% | %s |" % (
+            label, " (ref)" if o["step"] == REF else "", o["n"], o["Q"],
             100 * o["QError"], 100 * o["QError_se"], 100 * o["profileError"],
             "ref" if o["step"] == REF else ("yes" if ok else "no")))
     if missing:
         lines += ["", "Not run yet (left out): " + ", ".join(missing)]
-    lines += ["", "Runs (Q kg/s): " + "; ".join("%s %s seed %d %.4f" % (
+    lines += ["", "Runs (Q kg/s): " + "; ".join("%s, %s shares, seed %d: %.4f" % (
         r["step"], r["shares"], r["seed"], r["Q"]) for r in rows)]
     with open(os.path.join(res, "coupling_step_pooled.md"), "w") as fh:
         fh.write("\n".join(lines) + "\n")

@@ -12,8 +12,8 @@
 # Usage: runTradeStudy.sh [-j N] [-d RUNDIR] [stage ...]
 #   stages: demStep stiffness demPerFluid courant voidFraction coupling
 #           cellSize settling fluidizedBed fluidizedBedA defaults backward
-#           exactShares dragUpdate dragUpdateSeed1 dragUpdateSeed2
-#           fluidCheap fluidCheapSeed1 pooled post figures
+#           exactShares dragUpdate dragUpdateSeed1 fluidCheap
+#           fluidCheapSeed1 pooled post figures
 #           (default: all but figures)
 #   RUNDIR (default $GF_RUNS/trade or ../../../runs/trade). Every stage
 #   resumes: finished runs are kept (also in results/points/, so a new run
@@ -25,7 +25,7 @@ export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
 . "$GF_ROOT/etc/caseFunctions"
 gfStudyOptions "${GF_RUNS:-$(cd ../../.. && pwd)/runs}/trade" "$@" ||
     { echo "usage: $0 [-j N] [-d RUNDIR] [stage ...]" >&2; exit 2; }
-all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares dragUpdate dragUpdateSeed1 dragUpdateSeed2 fluidCheap fluidCheapSeed1 pooled post"
+all="demStep stiffness demPerFluid courant voidFraction coupling cellSize settling fluidizedBed fluidizedBedA defaults backward exactShares dragUpdate dragUpdateSeed1 fluidCheap fluidCheapSeed1 pooled post"
 stages="${gfArgs[*]:-$all}"
 # every finished run's cost and metrics are kept in results/points/<stage>/
 # (committed), so a stage interrupted by the end of a machine's session is
@@ -122,16 +122,17 @@ for s in $stages; do
         # Co 0.18 to 1.05 at 14 m/s). 5e-4 s is refused by the Courant guard
         # in the first step (Co 5.8 where the gas jets through the lattice)
         trade $V $D --run-dir "$gfRuns/dragUpdate" --setting demPerFluid --values 40,60,10,20 ;;
-    dragUpdateSeed1|dragUpdateSeed2)
+    dragUpdateSeed1)
         # replicates of the candidate steps (2e-4, 3e-4 s) for the pooled means
         trade $V $D --set seed="${s#dragUpdateSeed}" --run-dir "$gfRuns/$s" \
             --setting demPerFluid --values 40,60 --reference 40 ;;
     fluidCheap|fluidCheapSeed1)
         # the cheaper pressure solve (final tolerance 1e-6 instead of 1e-7,
-        # Gauss-Seidel instead of DIC smoothing) at the candidate steps (2e-4, 3e-4 s)
-        seed=0; [ "$s" = fluidCheapSeed1 ] && seed=1
+        # Gauss-Seidel instead of DIC smoothing) at 5e-5 s (the default) and
+        # the candidate steps 2e-4 and 3e-4 s
+        seed=0; vals=40,60,10; [ "$s" = fluidCheapSeed1 ] && seed=1 && vals=10
         trade $V $D $CHEAP --set seed=$seed --run-dir "$gfRuns/$s" \
-            --setting demPerFluid --values 40,60 --reference 40 ;;
+            --setting demPerFluid --values $vals --reference 10 ;;
     pooled)
         # every run at 1e-5 / 5e-5 / 1e-4 s (both share methods, replicate
         # seeds) on per-step means: results/coupling_step_pooled.{csv,md}
