@@ -29,5 +29,5 @@ cp -r tutorials/peerBenchmark/DPMFoamVerticalPipe "$peer"
 rm -rf "$peer/results" "$peer"/run-*
 (cd "$peer" && ./Allrun >log.Allrun 2>&1)
 sed -n '/^peer benchmark/,$p' "$peer/log.Allrun"
-awk '/run-suite-DiFelice/ { s = $3 } /run-DPMFoam / { d = $3 }
+awk '$1 == "run-suite-DiFelice" { s = $3 } $1 == "run-DPMFoam" { d = $3 }
      END { if (s > 0) printf "  DPMFoam CPU / suite (Di Felice) CPU: %.1f (target 15)\n", d / s }' "$peer/log.Allrun"
