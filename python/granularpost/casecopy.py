@@ -20,7 +20,7 @@ import sys
 # the case
 OUTPUTS = ["[1-9]*", "0.[0-9]*", "-[0-9]*", "processor*", "log.*", "postProcessing", "VTK",
            "0/C", "0/Cx", "0/Cy", "0/Cz", "DEM/post", "DEM/restart", "DEM/in.params",
-           "DEM/in.damping", "DEM/in.positions", "constant/polyMesh", "constant/inletVelocity", "results",
+           "DEM/in.damping", "DEM/in.positions", "DEM/data.positions", "constant/polyMesh", "constant/inletVelocity", "results",
            "runRecord", "system/derivedParameters", "run", "run-*", ".Allrun.lock",
            ".Allrun.pid", "__pycache__", "*.pyc", "compare.txt"]
 
@@ -57,7 +57,7 @@ def tracked_files(src):
 TEMPLATE_FILE = "caseTemplate"
 # written from the parameters at run time (granularpost.pipecase)
 GENERATED = ["system/parameters", "constant/g", "DEM/in.params", "DEM/in.damping",
-             "DEM/in.scene", "DEM/in.positions", "0/U"]
+             "DEM/in.scene", "DEM/in.positions", "DEM/data.positions", "0/U"]
 
 
 def template_of(case):

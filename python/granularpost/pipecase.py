@@ -246,12 +246,21 @@ def prepare(case, values=None, schema=None):
            "print \"damping: %s\"\n" % (how, eta_pp, eta_pw, how))
     pos = packing(p)
     x0, x1, y0, y1, frac = packing_region(p)
+    # one read_data, not a create_atoms a particle: LIGGGHTS prints a line
+    # for each create_atoms (1000 lines in the solver log)
+    d = float(p["d"])
+    _write(os.path.join(case, "DEM", "data.positions"),
+           "LIGGGHTS data: %d particles at random without overlap, seed %d, in x %.6g..%.6g "
+           "y %.6g..%.6g m (area fraction %.3f; granularpost.pipecase.packing)\n\n"
+           "%d atoms\n\nAtoms\n\n"
+           % (len(pos), int(p.get("seed", 0)), x0, x1, y0, y1, frac, len(pos))
+           + "".join("%d 1 %.10g %.10g %.10g %.10g %.10g\n"
+                     % (i + 1, d, float(p["rhoP"]), x, y, d / 2)
+                     for i, (x, y) in enumerate(pos)))
     _write(os.path.join(case, "DEM", "in.positions"),
-           "# %d particles at random without overlap, seed %d, in x %.6g..%.6g y %.6g..%.6g m "
-           "(area fraction %.3f; granularpost.pipecase.packing)\n"
-           % (len(pos), int(p.get("seed", 0)), x0, x1, y0, y1, frac)
-           + "".join("create_atoms 1 single %.10g %.10g %.10g units box\n"
-                     % (x, y, float(p["d"]) / 2) for x, y in pos))
+           "# %d particles at random without overlap, seed %d (DEM/data.positions, "
+           "granularpost.pipecase.packing)\nread_data       DEM/data.positions add\n"
+           % (len(pos), int(p.get("seed", 0))))
     gmag = math.sqrt(gx * gx + gy * gy)
     gline = ("fix             grav all gravity %.17g vector %.17g %.17g 0\n"
              % (gmag, gx / gmag, gy / gmag)) if gmag > 0 else ""

@@ -16,8 +16,11 @@ SCHEMA = os.path.join(PIPES, "caseParameters.schema")
 
 
 def positions(case):
-    with open(os.path.join(case, "DEM", "in.positions")) as fh:
-        return [tuple(map(float, l.split()[3:6])) for l in fh if l.startswith("create_atoms")]
+    # DEM/data.positions: id type diameter density x y z after "Atoms"
+    with open(os.path.join(case, "DEM", "data.positions")) as fh:
+        lines = fh.read().split("\n")
+    rows = lines[lines.index("Atoms") + 1:]
+    return [tuple(map(float, l.split()[4:7])) for l in rows if l.strip()]
 
 
 class TestStartup(_util.TmpDirCase):
