@@ -150,18 +150,13 @@ def lines(c):
 
 
 def main(argv=None):
-    import json
-    import os
     import sys
+    from .headline import read_summary
     argv = sys.argv[1:] if argv is None else argv
-    case = argv[0] if argv else "."
-    path = os.path.join(case, "results", "summary.json")
-    try:
-        with open(path) as fh:
-            c = json.load(fh).get("continuity")
-    except (OSError, ValueError) as e:
-        print("  no continuity check: %s (%s)" % (path, e))
+    summary, path = read_summary(argv[0] if argv else ".", "no continuity check")
+    if summary is None:
         return 1
+    c = summary.get("continuity")
     print("\n".join(lines(c)) if c else "  no continuity check in %s" % path)
     return 0
 

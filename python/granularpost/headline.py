@@ -47,15 +47,22 @@ def headline(summary):
     return lines
 
 
-def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    case = argv[0] if argv else "."
+def read_summary(case, what):
+    """(results/summary.json of the case, its path); (None, path) with a
+    line 'what: path (reason)' printed when it cannot be read."""
     path = os.path.join(case, "results", "summary.json")
     try:
         with open(path) as fh:
-            summary = json.load(fh)
+            return json.load(fh), path
     except (OSError, ValueError) as e:
-        print("  no headline figures: %s (%s)" % (path, e))
+        print("  %s: %s (%s)" % (what, path, e))
+        return None, path
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    summary, _ = read_summary(argv[0] if argv else ".", "no headline figures")
+    if summary is None:
         return 1
     print("\n".join(headline(summary)))
     return 0
