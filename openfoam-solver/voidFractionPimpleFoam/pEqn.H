@@ -1,8 +1,5 @@
-// SPEC eq. (3): d(eps)/dt + div(eps U) = 0 closes the pressure. The
-// diagnostic dropDdtVoidFraction (couplingProperties diagnostics) drops
-// d(eps)/dt: div(phi) = 0, the gas not displaced by moving particles (not
-// the correct equation; the solver warns at start)
-const scalar ddtEpsFactor = coupling.ddtVoidFraction() ? 1 : 0;
+// SPEC eq. (3): d(eps)/dt + div(eps U) = 0 closes the pressure (ddtEps:
+// the step's d(eps)/dt, zero with the diagnostic dropDdtVoidFraction)
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
@@ -31,7 +28,7 @@ while (pimple.correctNonOrthogonal())
     (
         fvm::laplacian(epsf*Dp, p)
      ==
-        fvc::div(phiHbyA) + ddtEpsFactor*fvc::ddt(voidfraction)
+        fvc::div(phiHbyA) + ddtEps
     );
     pEqn.setReference(pRefCell, pRefValue);
     pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
@@ -45,7 +42,7 @@ while (pimple.correctNonOrthogonal())
 
 {
     // the error of the equation solved (with the diagnostic: div(phi))
-    volScalarField contErr(ddtEpsFactor*fvc::ddt(voidfraction) + fvc::div(phi));
+    volScalarField contErr(ddtEps + fvc::div(phi));
     sumLocalContErr = runTime.deltaTValue()*
         mag(contErr)().weightedAverage(mesh.V()).value();
     const scalar globalContErr = runTime.deltaTValue()*

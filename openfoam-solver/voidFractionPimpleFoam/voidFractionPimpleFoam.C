@@ -62,6 +62,20 @@ int main(int argc, char *argv[])
 
         coupling.startFluid();
         surfaceScalarField nuEps("nuEps", fvc::interpolate(voidfraction)*nu);
+        // SPEC eq. (3)'s d(eps)/dt, fixed over the fluid step (the
+        // particles move only after it): once a step, not per corrector;
+        // zero with the diagnostic dropDdtVoidFraction (the gas then is not
+        // displaced by moving particles; the solver warns at start)
+        volScalarField ddtEps
+        (
+            IOobject("ddtEps", runTime.timeName(), mesh),
+            mesh,
+            dimensionedScalar(dimless/dimTime, Zero)
+        );
+        if (coupling.ddtVoidFraction())
+        {
+            ddtEps = fvc::ddt(voidfraction);
+        }
 
         // Outer correctors re-evaluate the lagged H(U) so that the fluid's
         // momentum budget closes to the solver tolerance when asked to;

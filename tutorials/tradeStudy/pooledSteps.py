@@ -45,7 +45,6 @@ RUNS = [
     ("5e-5", "held", "exact", 1, "replicates/exact_5e-5_seed1", "exactSeeds/seed1"),
     ("1e-4", "held", "sampled", 0, "voidFraction/voidFractiondivided", None),
     ("1e-4", "held", "exact", 0, "exactShares/demPerFluid20", None),
-    ("5e-5", "demStep", "exact", 0, "dragUpdate/demPerFluid10", None),
     ("1e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid20", None),
     ("2e-4", "demStep", "exact", 0, "dragUpdate/demPerFluid40", None),
     ("2e-4", "demStep", "exact", 1, "dragUpdateSeed1/demPerFluid40", None),
@@ -84,20 +83,12 @@ def main(argv):
     opt = ap.parse_args(argv[1:])
     runs = opt.runs or os.environ.get("GF_RUNS", os.path.join(HERE, "..", "..", "..", "runs"))
     rows = []
-    missing = []
     for step, variant, shares, seed, archive, rd in RUNS:
         path = os.path.join(runs, "trade", rd) if rd and not opt.from_points else None
-        try:
-            m = load(opt.points, archive, path)
-        except SystemExit as e:
-            # a stage not run yet: its points are left out, and said so
-            missing.append(archive)
-            continue
+        m = load(opt.points, archive, path)
         key = step if variant == "held" else "%s %s" % (step, variant)
         rows.append({"step": key, "shares": shares, "seed": seed, "source": archive,
                      "Q": m["Q"], "profile": m["profile"]})
-    if missing:
-        print("pooledSteps.py: not run (left out): " + ", ".join(missing), file=sys.stderr)
     steps = []
     for r in rows:
         if r["step"] not in steps:
@@ -155,8 +146,6 @@ def main(argv):
             label, " (ref)" if o["step"] == REF else "", o["n"], o["Q"],
             100 * o["QError"], 100 * o["QError_se"], 100 * o["profileError"],
             "ref" if o["step"] == REF else ("yes" if ok else "no")))
-    if missing:
-        lines += ["", "Not run yet (left out): " + ", ".join(missing)]
     lines += ["", "Runs (Q kg/s): " + "; ".join("%s, %s shares, seed %d: %.4f" % (
         r["step"], r["shares"], r["seed"], r["Q"]) for r in rows)]
     with open(os.path.join(res, "coupling_step_pooled.md"), "w") as fh:
