@@ -14,6 +14,7 @@
 # Usage: tests/bench/speed.sh [workdir] [coupled seconds of part 1]
 cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 1
 . etc/bashrc
+. etc/caseFunctions
 work="${1:-$GF_ROOT/build/bench/speed}"
 tend="${2:-1.0}"
 rm -rf "$work"; mkdir -p "$work"
@@ -25,8 +26,8 @@ tests/bench/verticalPipe.sh "$work/vertical20000" 1 0.01 nParticles=20000 \
     grep -v "icoFoam\|fluid step / icoFoam"
 echo "== 3. DPMFoam peer benchmark (same window, mesh and fluid step)"
 peer="$work/peer"
-cp -r tutorials/peerBenchmark/DPMFoamVerticalPipe "$peer"
-rm -rf "$peer/results" "$peer"/run-*
+# its tracked files only (no earlier run-* directories or results)
+gfCopyCase tutorials/peerBenchmark/DPMFoamVerticalPipe "$peer" >/dev/null || exit 1
 (cd "$peer" && ./Allrun >log.Allrun 2>&1)
 sed -n '/^peer benchmark/,$p' "$peer/log.Allrun"
 awk '$1 == "run-suite-DiFelice" { s = $3 } $1 == "run-DPMFoam" { d = $3 }
