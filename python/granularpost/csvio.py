@@ -76,9 +76,9 @@ UNITS = {
     "framesAboveLocalContinuityBound": "-", "aboveLocalContinuityBound": "-",
     "s0": "m/s", "QstarBoundLocal": "-", "aboveLocal": "-",
     # caseParameters keys a sweep varies (the conveying schema's units)
-    "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-",
+    "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-", "frictionWall": "-",
     "rollingFriction": "m", "settleTime": "s", "endTime": "s", "writeInterval": "s",
-    "pAverageFrom": "s", "rampStart": "s", "rampTop": "m/s", "rampStep": "m/s",
+    "pAverageFrom": "s", "rampStart": "s", "rampTop": "m/s", "rampEnd": "m/s", "rampStep": "m/s",
     "rampInterval": "s", "d": "m", "rhoP": "kg/m3", "kn": "N/m", "rhoF": "kg/m3",
     "nuF": "m2/s", "inclination": "deg", "gravity": "m/s2", "wallLambda": "-",
     "wallDref": "m", "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",

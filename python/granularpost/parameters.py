@@ -232,16 +232,30 @@ def _conveying(p):
                                                      p["pipeWidth"], p["pipeLength"]))
     if p["d"] >= p["pipeWidth"]:
         err.append("keyword d value %g: not smaller than pipeWidth %g" % (p["d"], p["pipeWidth"]))
-    ramp = [k for k in ("rampTop", "rampStep", "rampInterval") if k in p and k != "rampStart"]
+    ramp = [k for k in ("rampTop", "rampEnd", "rampStep", "rampInterval") if k in p]
     if "rampStart" in p:
-        top, step = p.get("rampTop", 18.0), p.get("rampStep", 0.5)
-        n = (top - p["Ugas"]) / step if step > 0 else 0
-        if n < 1 - 1e-9:
-            err.append("keyword rampTop value %g: the ramp has no step (rampTop must exceed Ugas "
-                       "%g by at least one rampStep %g)" % (top, p["Ugas"], step))
-        elif abs(n - round(n)) > 1e-9:
-            err.append("keyword rampTop value %g: must exceed Ugas %g by a whole number of "
-                       "rampStep %g" % (top, p["Ugas"], step))
+        step = p.get("rampStep", 0.5)
+        if "rampTop" in p and "rampEnd" in p:
+            err.append("keywords rampTop and rampEnd: give one; allowed: rampTop U (a loop up to "
+                       "U and back to Ugas) or rampEnd U (one way from Ugas to U)")
+        elif "rampEnd" in p:
+            end = p["rampEnd"]
+            n = abs(end - p["Ugas"]) / step
+            if n < 1 - 1e-9:
+                err.append("keyword rampEnd value %g: the path has no step (rampEnd must differ "
+                           "from Ugas %g by at least one rampStep %g)" % (end, p["Ugas"], step))
+            elif abs(n - round(n)) > 1e-9:
+                err.append("keyword rampEnd value %g: must differ from Ugas %g by a whole number "
+                           "of rampStep %g" % (end, p["Ugas"], step))
+        else:
+            top = p.get("rampTop", 18.0)
+            n = (top - p["Ugas"]) / step
+            if n < 1 - 1e-9:
+                err.append("keyword rampTop value %g: the ramp has no step (rampTop must exceed "
+                           "Ugas %g by at least one rampStep %g)" % (top, p["Ugas"], step))
+            elif abs(n - round(n)) > 1e-9:
+                err.append("keyword rampTop value %g: must exceed Ugas %g by a whole number of "
+                           "rampStep %g" % (top, p["Ugas"], step))
         if p["rampStart"] <= p["settleTime"]:
             err.append("keyword rampStart value %g: must be later than settleTime %g (rampStart "
                        "counts from the DEM's start, settling included)"

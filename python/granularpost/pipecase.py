@@ -59,6 +59,17 @@ def orientation(p):
     return "vertical" if float(p["inclination"]) > 45.0 else "horizontal"
 
 
+def ramp_schedule(p):
+    """The inlet's step schedule on the DEM's clock (settling included):
+    rampEnd a one-way path from Ugas (SPEC 7 A's two hysteresis runs),
+    otherwise the loop up to rampTop and back."""
+    one_way = "rampEnd" in p
+    u1 = float(p["rampEnd"] if one_way else p.get("rampTop", 18.0))
+    return step_schedule(float(p["Ugas"]), u1, float(p.get("rampStep", 0.5)),
+                         float(p.get("rampInterval", 1.0)), float(p["rampStart"]),
+                         back=not one_way)
+
+
 def inlet_schedule(p):
     """(time, U) corners of the inlet table on the fluid's clock, or None
     for a fixed inlet. rampStart counts from the DEM's start (settling
@@ -66,8 +77,7 @@ def inlet_schedule(p):
     if "rampStart" not in p:
         return None
     u0, shift = float(p["Ugas"]), float(p["settleTime"])
-    _, plateaus = step_schedule(u0, float(p.get("rampTop", 18.0)), float(p.get("rampStep", 0.5)),
-                                float(p.get("rampInterval", 1.0)), float(p["rampStart"]))
+    _, plateaus = ramp_schedule(p)
     pts = [(0.0, u0)]
     for (a, _, u, _), (_, _, uprev, _) in zip(plateaus[1:], plateaus[:-1]):
         pts.append((a - shift - 1e-6, uprev))
@@ -233,7 +243,9 @@ def prepare(case, values=None, schema=None):
            "dimensions [0 1 -2 0 0 0 0];\nvalue (%.17g %.17g %.17g);\n"
            % (_fmt(p["inclination"]), gx, gy, gz))
     params = ["# generated from caseParameters by granularpost.pipecase; do not edit"]
-    for k, v in sorted(p.items()):
+    # SPEC 7: one friction for both pairs unless a split run says otherwise
+    dem = dict(p, frictionWall=p.get("frictionWall", p["friction"]))
+    for k, v in sorted(dem.items()):
         if isinstance(v, (int, float)):
             params.append("variable %s equal %s" % (k, _fmt(v)))
         else:

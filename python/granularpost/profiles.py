@@ -119,18 +119,23 @@ def flow_rate_series(frames, geom, ugas=None):
 
 def step_schedule(u0, u1, step, interval, t0, back=True):
     """Gas velocity schedule of the hysteresis runs: U = u0 until t0, then
-    +step every ``interval`` up to u1, then (back=True) -step every interval
-    back down to u0.  Returns a function of time and the list of
-    (t_begin, t_end, U, path) plateaus ('up' or 'down')."""
-    nsteps = int(round((u1 - u0) / step))
+    one step of ``step`` every ``interval`` towards u1 (up, or down when u1 <
+    u0), then (back=True, the loop) back to u0 the same way.  Returns a
+    function of time and the list of (t_begin, t_end, U, path) plateaus;
+    path is the direction the velocity moved to reach the plateau ('up' or
+    'down'; the first plateau, at u0, is named after the first move)."""
+    sign = 1.0 if u1 >= u0 else -1.0
+    nsteps = int(round(abs(u1 - u0) / step))
+    first = "up" if sign > 0 else "down"
+    other = "down" if sign > 0 else "up"
     plateaus = []
     t = t0
     for k in range(nsteps + 1):
-        plateaus.append((t, t + interval, u0 + k * step, "up"))
+        plateaus.append((t, t + interval, u0 + sign * k * step, first))
         t += interval
     if back:
         for k in range(nsteps - 1, -1, -1):
-            plateaus.append((t, t + interval, u0 + k * step, "down"))
+            plateaus.append((t, t + interval, u0 + sign * k * step, other))
             t += interval
     plateaus[-1] = (plateaus[-1][0], float("inf"), plateaus[-1][2], plateaus[-1][3])
 

@@ -79,7 +79,8 @@ class FiguresTest(_util.TmpDirCase):
         self.assertEqual((cmp.left_only, cmp.right_only), ([], []))
 
     def test_conveying_study_from_tables(self):
-        committed = os.path.join(CONVEYING, "results")
+        # the e = 0.9 lattice-start study, kept as a labelled variant
+        committed = os.path.join(CONVEYING, "results", "e0.9-lattice")
         src = os.path.join(self.tmp, "results")
         shutil.copytree(committed, src)
         out = os.path.join(self.tmp, "out")
@@ -101,7 +102,8 @@ class FiguresTest(_util.TmpDirCase):
     def test_committed_tables_carry_units_and_one_name(self):
         old = {k for k, v in csvio.ALIASES.items() if k != v}
         paths = glob.glob(os.path.join(TRADE, "results", "*.csv")) + \
-            glob.glob(os.path.join(CONVEYING, "results", "*.csv"))
+            glob.glob(os.path.join(CONVEYING, "results", "*.csv")) + \
+            glob.glob(os.path.join(CONVEYING, "results", "e0.9-lattice", "*.csv"))
         self.assertGreater(len(paths), 20)
         for p in paths:
             cols = csvio.read_columns(p, canonical=False)

@@ -31,7 +31,11 @@ TOOLS = os.path.join(HERE, "..", "tools")
 PY = sys.executable
 from granularpost import csvio, sweeprun
 
-STAGES = ("vertical", "horizontal", "friction", "restitution", "hysteresis", "timestep")
+# issue 19's stages; hysteresis is the e = 0.9 study's single loop run
+# (results/e0.9-lattice), rebuilt from its tables by --from-results
+STAGES = ("vertical", "horizontal", "friction", "frictionParticle", "frictionWall",
+          "restitution", "hysteresisUp", "hysteresisDown", "steady15", "diagnostic",
+          "hysteresis", "timestep")
 # the units of the family's caseParameters keys (swept and recorded columns)
 UNITS = csvio.schema_units(os.path.join(HERE, "caseParameters.schema"))
 # rebuilt only from the runs: with --from-results, re-written (names, units)

@@ -3,8 +3,10 @@
 of a stepped gas velocity on one plot, the gas velocity on a second axis,
 and the plateau-mean flow rate versus gas velocity for both paths.
 
-Either one case whose gas velocity is stepped (default 14 -> 18 m/s by
-0.5 m/s every 1 s from --t0, then back down), or two flow-rate CSVs
+Either one case whose gas velocity is stepped: a loop (rampTop: default
+14 -> 18 m/s by 0.5 m/s every 1 s from --t0, then back down) or a one-way
+path (rampEnd: SPEC 7 A's runs, one up from a steady 14 m/s, one down from
+a steady 18 m/s; give the second with --down-case); or two flow-rate CSVs
 (flow_rate.py output) given with --up and --down. The plateau table is
 written as CSV next to the PNG."""
 import argparse
@@ -24,6 +26,8 @@ PLATEAU_COMMENT = ("plateau means Q of the solid flow rate, first 30 % of each p
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("case", nargs="?", help="case directory of a stepped run")
+    ap.add_argument("--down-case", help="case directory of the one-way down path (rampEnd < "
+                    "Ugas), with a one-way up-path case as the first argument")
     ap.add_argument("--up", help="flow_rate.csv of the up path (alternative to case)")
     ap.add_argument("--down", help="flow_rate.csv of the down path")
     ap.add_argument("--u0", type=float, default=14.0, help="lowest gas velocity (14)")
@@ -42,7 +46,29 @@ def main(argv=None):
     a = ap.parse_args(argv)
     paths = {}
     plateaus = None
-    if a.case:
+    if a.case and ("rampEnd" in pipeline.Case(a.case, dt=a.dt).params or a.down_case):
+        # SPEC 7 A: two one-way runs, each its own clock and schedule
+        plateaus = []
+        for c in [a.case] + ([a.down_case] if a.down_case else []):
+            case = pipeline.Case(c, dt=a.dt)
+            p = case.params
+            if "rampEnd" not in p or "rampStart" not in p:
+                ap.error("%s: caseParameters has no one-way path (keywords rampStart and rampEnd)"
+                         % c)
+            u0, u1 = float(p["Ugas"]), float(p["rampEnd"])
+            t0 = float(p["rampStart"])
+            uf, pl = profiles.step_schedule(u0, u1, float(p.get("rampStep", 0.5)),
+                                            float(p.get("rampInterval", 1.0)), t0, back=False)
+            name = pl[0][3]
+            if name in paths:
+                ap.error("%s: a second %s path; give one up (rampEnd > Ugas) and one down" % (c, name))
+            ser = profiles.flow_rate_series(case.frames, case.geom, uf)
+            t, q = ser["time"], ser["Q"]
+            u = np.array([uf(x) for x in t])
+            paths[name] = (t, q, u)
+            plateaus += pl
+        out = a.output or os.path.join(pipeline.Case(a.case, dt=a.dt).outdir(), "hysteresis.png")
+    elif a.case:
         case = pipeline.Case(a.case, dt=a.dt)
         t0 = a.t0
         if t0 is None and "rampStart" in case.params:
