@@ -374,7 +374,7 @@ def collect(rundir, out_csv=None, post=True, log=print):
         try:
             params = caseio.case_parameters(case)
             geom = caseio.Geometry(params)
-            for k in ("nParticles", "Ugas", "friction", "restitution"):
+            for k in ("nParticles", "Ugas", "friction", "frictionWall", "restitution"):
                 if k in params and k not in rec:
                     rec[k] = params[k]
             rec["alpha"] = "%.4g" % geom.alpha_of(float(params["nParticles"]))

@@ -90,3 +90,54 @@ class TestStartup(_util.TmpDirCase):
 if __name__ == "__main__":
     import unittest
     unittest.main()
+
+    def dem_variable(self, case, name):
+        with open(os.path.join(case, "DEM", "in.params")) as fh:
+            return float(re.search(r"^variable %s equal (\S+)$" % name, fh.read(), re.M).group(1))
+
+    def test_friction_of_each_pair(self):
+        # SPEC 7: one friction for both pairs; frictionWall splits them
+        c, _ = self.case("same", friction=0.5)
+        self.assertEqual(self.dem_variable(c, "frictionWall"), 0.5)
+        c, _ = self.case("split", friction=0.8, frictionWall=0.3)
+        self.assertEqual((self.dem_variable(c, "friction"), self.dem_variable(c, "frictionWall")),
+                         (0.8, 0.3))
+        with open(os.path.join(c, "DEM", "in.liggghts")) as fh:
+            self.assertIn("coefficientFriction peratomtypepair 2 ${friction} ${frictionWall} "
+                          "${frictionWall} ${frictionWall}", fh.read())
+
+    def inlet_table(self, case):
+        with open(os.path.join(case, "0", "U")) as fh:
+            txt = fh.read()
+        inlet = txt[txt.index("inlet"):]
+        return [(float(t), float(u)) for t, u in
+                re.findall(r"\(([-0-9.e]+) \(([-0-9.e]+) 0 0\)\)", inlet)]
+
+    def test_one_way_paths(self):
+        # SPEC 7 A: two runs, 14 -> 18 and 18 -> 14, one 0.5 m/s step a
+        # second from rampStart (DEM clock; the fluid's starts after the 0.5 s
+        # of settling), the end velocity kept
+        for u0, u1 in ((14, 18), (18, 14)):
+            c, _ = self.case("path%d" % u0, Ugas=u0, rampStart=3.5, rampEnd=u1, endTime=12)
+            tab = self.inlet_table(c)
+            sign = 1 if u1 > u0 else -1
+            self.assertEqual(tab[0], (0.0, u0))
+            steps = [u for t, u in tab[1:] if abs(t - round(t)) < 1e-9]
+            self.assertEqual(steps, [u0 + sign * 0.5 * k for k in range(1, 9)])
+            self.assertEqual([t for t, u in tab[1:] if abs(t - round(t)) < 1e-9],
+                             [float(k) for k in range(4, 12)])
+            self.assertEqual(tab[-1][1], u1)
+
+    def test_ramp_keys_refused(self):
+        for edits, words in (({"rampStart": 3.5, "rampEnd": 18, "rampTop": 18},
+                              "give one"),
+                             ({"rampStart": 3.5, "rampEnd": 14}, "no step"),
+                             ({"rampStart": 3.5, "rampEnd": 15.2}, "whole number"),
+                             ({"rampEnd": 18}, "without rampStart")):
+            c = os.path.join(self.tmp, "bad")
+            casecopy.copy_case(os.path.join(PIPES, "verticalPipe"), c)
+            caseio.set_case_parameters(os.path.join(c, "caseParameters"), edits)
+            _, err = parameters.validate(os.path.join(c, "caseParameters"), SCHEMA)
+            self.assertTrue(any(words in e and "caseParameters" in e for e in err), (edits, err))
+            import shutil
+            shutil.rmtree(c)

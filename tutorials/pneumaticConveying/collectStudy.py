@@ -97,28 +97,153 @@ def write_summary(out, table):
              "`steady` no: the MSER truncation reached",
              "mid-run, the flow may still drift (Q is then the mean of the second half).", ""]
     for stage, rows in table.items():
+        # issue 19 item 5: the continuity bound beside Q* where the runs
+        # computed it (the e = 0.9 tables predate it)
+        bound = any(r.get("QstarBound") not in (None, "") for r in rows)
+        extra = " Q* bound | above |" if bound else ""
         lines += ["## %s" % stage, "",
                   "| case | alpha | U (m/s) | friction | e | regime | Q (kg/s) | Q_se (kg/s) | nb "
-                  "| tau | steady | Qstar | t_s (s) | wall (s) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| tau | steady | Qstar | t_s (s) | wall (s) |" + extra,
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" +
+                  ("---|---|" if bound else "")]
         for r in sorted(rows, key=lambda r: (float(r.get("nParticles", 0) or 0),
                                              float(r.get("Ugas", 0) or 0), r["case"])):
             ok = {"True": "yes", "False": "**no**"}.get(str(r.get("steadyOk", "")), "")
-            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
-                         % (r["case"], r.get("alpha", ""), r.get("Ugas", ""),
-                            r.get("friction", ""), r.get("restitution", ""),
-                            r.get("regime", ""), _f(r.get("Q"), "%.4g"),
-                            _f(r.get("Q_se"), "%.2g"), r.get("seBatches") or "20*",
-                            _f(r.get("tauInt"), "%.0f"), ok,
-                            _f(r.get("Qstar"), "%.3f"), _f(r.get("tSteady"), "%.2f"),
-                            _f(r.get("wall_time"), "%.0f")))
+            row = ("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
+                   % (r["case"], r.get("alpha", ""), r.get("Ugas", ""),
+                      r.get("friction", ""), r.get("restitution", ""),
+                      r.get("regime", ""), _f(r.get("Q"), "%.4g"),
+                      _f(r.get("Q_se"), "%.2g"), r.get("seBatches") or "20*",
+                      _f(r.get("tauInt"), "%.0f"), ok,
+                      _f(r.get("Qstar"), "%.3f"), _f(r.get("tSteady"), "%.2f"),
+                      _f(r.get("wall_time"), "%.0f")))
+            if bound:
+                above = {"True": "**yes**", "False": "no"}.get(
+                    str(r.get("aboveContinuityBound", "")), "-")
+                row += " %s | %s |" % (_f(r.get("QstarBound"), "%.3f"), above)
+            lines.append(row)
         lines.append("")
     for par in ("friction", "restitution"):
         md = os.path.join(out, "sensitivity_%s.md" % par)
         if os.path.exists(md):
             lines += ["## sensitivity to %s (1000 particles, 14 m/s)" % par, "", open(md).read(), ""]
+    for name, title in (("friction_split", "friction of each pair alone (1000 particles, 14 m/s)"),
+                        ("diagnostic_continuity", "the continuity diagnostic: d(eps)/dt dropped "
+                         "(NOT the correct equation) beside the correct form"),
+                        ("steady_14_15", "steady runs at 14 and 15 m/s (1000 particles)")):
+        md = os.path.join(out, "%s.md" % name)
+        if os.path.exists(md):
+            lines += ["## %s" % title, "", open(md).read(), ""]
     with open(os.path.join(out, "summary.md"), "w") as fh:
         fh.write("\n".join(lines) + "\n")
+
+
+def _done(rows):
+    return [r for r in rows if r.get("status") == "done"]
+
+
+def _base(table):
+    return [r for r in _done(table.get("vertical", []))
+            if float(r["nParticles"]) == 1000 and float(r["Ugas"]) == 14]
+
+
+def _md_table(path, cols, rows):
+    lines = ["| " + " | ".join(c for c, _ in cols) + " |",
+             "|" + "---|" * len(cols)]
+    for r in rows:
+        lines.append("| " + " | ".join(fmt(r) for _, fmt in cols) + " |")
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+
+def _q(r, key="Q", sekey="Q_se"):
+    return "%s ± %s" % (_f(r.get(key), "%.4g"), _f(r.get(sekey), "%.2g"))
+
+
+def comparison_tables(out, table):
+    """Issue 19's side-by-side tables, each from the points that finished:
+    friction_split (each pair alone at 0.8 against both at 0.3 and 0.8),
+    diagnostic_continuity (d(eps)/dt dropped against the correct form, per
+    friction), steady_14_15 (the 15 m/s point beside the 14 m/s one)."""
+    base = _base(table)
+    fr = {float(r["friction"]): r for r in _done(table.get("friction", []))}
+    rows = []
+    for label, r in ([("both 0.3 (base)", b) for b in base] +
+                     ([("both 0.8", fr[0.8])] if 0.8 in fr else []) +
+                     [("particle-particle 0.8, wall 0.3", r)
+                      for r in _done(table.get("frictionParticle", []))] +
+                     [("particle-particle 0.3, wall 0.8", r)
+                      for r in _done(table.get("frictionWall", []))]):
+        rows.append(dict(r, pairs=label))
+    if len(rows) > 1:
+        cols = [("pairs", lambda r: r["pairs"]), ("Q (kg/s)", _q),
+                ("Qstar", lambda r: _f(r.get("Qstar"), "%.3f")),
+                ("Q* bound", lambda r: _f(r.get("QstarBound"), "%.3f")),
+                ("regime", lambda r: r.get("regime", "")), ("case", lambda r: r["case"])]
+        write_rows(os.path.join(out, "friction_split.csv"),
+                   [{k: r.get(k, "") for k in ("pairs", "friction", "frictionWall", "Q", "Q_se",
+                                               "Qstar", "Qstar_se", "QstarBound", "regime",
+                                               "case")} for r in rows])
+        _md_table(os.path.join(out, "friction_split.md"), cols, rows)
+    correct = {0.3: b for b in base}
+    correct.update(fr)
+    diag = {float(r["friction"]): r for r in _done(table.get("diagnostic", []))}
+    rows = []
+    for mu in sorted(diag):
+        c, d = correct.get(mu, {}), diag[mu]
+        rows.append({"friction": mu, "Q": c.get("Q", ""), "Q_se": c.get("Q_se", ""),
+                     "Qstar": c.get("Qstar", ""), "regime": c.get("regime", ""),
+                     "Q_diagnostic": d.get("Q", ""), "Q_se_diagnostic": d.get("Q_se", ""),
+                     "Qstar_diagnostic": d.get("Qstar", ""),
+                     "regime_diagnostic": d.get("regime", ""),
+                     "QstarBound_diagnostic": d.get("QstarBound", "")})
+    if rows:
+        UNITS.update({"Q_diagnostic": "kg/s", "Q_se_diagnostic": "kg/s",
+                      "Qstar_diagnostic": "-", "regime_diagnostic": "-",
+                      "QstarBound_diagnostic": "-", "pairs": "-"})
+        write_rows(os.path.join(out, "diagnostic_continuity.csv"), rows)
+        _md_table(os.path.join(out, "diagnostic_continuity.md"),
+                  [("friction", lambda r: "%g" % r["friction"]),
+                   ("Q correct (kg/s)", _q), ("Qstar", lambda r: _f(r["Qstar"], "%.3f")),
+                   ("regime", lambda r: r["regime"] or "-"),
+                   ("Q d(eps)/dt dropped (kg/s)",
+                    lambda r: _q(r, "Q_diagnostic", "Q_se_diagnostic")),
+                   ("Qstar", lambda r: _f(r["Qstar_diagnostic"], "%.3f")),
+                   ("Q* bound", lambda r: _f(r["QstarBound_diagnostic"], "%.3f")),
+                   ("regime", lambda r: r["regime_diagnostic"] or "-")], rows)
+    rows = base + _done(table.get("steady15", []))
+    if len(rows) > 1:
+        write_rows(os.path.join(out, "steady_14_15.csv"),
+                   [{k: r.get(k, "") for k in ("Ugas", "Q", "Q_se", "Qstar", "Qstar_se",
+                                               "QstarBound", "regime", "case")} for r in rows])
+        _md_table(os.path.join(out, "steady_14_15.md"),
+                  [("U (m/s)", lambda r: r["Ugas"]), ("Q (kg/s)", _q),
+                   ("Qstar", lambda r: _f(r.get("Qstar"), "%.3f")),
+                   ("Q* bound", lambda r: _f(r.get("QstarBound"), "%.3f")),
+                   ("regime", lambda r: r.get("regime", "")), ("case", lambda r: r["case"])],
+                  rows)
+
+
+# what every point keeps in results/points/<stage>/<case>/ (issue 19: profiles,
+# contact sheets and metrics.json for every point)
+POINT_FILES = ("metrics.json", "summary.json", "concentration_profile.csv", "flow_rate.csv",
+               "continuity.csv", "snapshots/contact_sheet.png")
+
+
+def archive_points(rundir, out, table):
+    n = 0
+    for stage, rows in table.items():
+        for r in _done(rows):
+            src = os.path.join(rundir, stage, r["case"], "results")
+            if not os.path.isdir(src):
+                continue
+            dst = os.path.join(out, "points", stage, r["case"])
+            os.makedirs(dst, exist_ok=True)
+            for f in POINT_FILES:
+                if os.path.exists(os.path.join(src, f)):
+                    shutil.copy(os.path.join(src, f), os.path.join(dst, os.path.basename(f)))
+            n += 1
+    print("collectStudy: %d points archived in %s" % (n, os.path.join(out, "points")))
 
 
 def rolling_effect(rundir, out, with_rolling):
@@ -199,6 +324,14 @@ def main(rundir, out, indir=None):
             write_rows(path, table[par] + base)
             tool("sensitivity_table.py", path, "--param", par,
                  "-o", os.path.join(out, "sensitivity_%s" % par))
+    if rundir or any(k in table for k in ("frictionParticle", "diagnostic", "steady15")):
+        comparison_tables(out, table)
+    up, down = (_done(table.get(k, [])) for k in ("hysteresisUp", "hysteresisDown"))
+    if rundir and up and down:
+        # SPEC 7 A: two one-way runs, one up from a steady 14 m/s, one down
+        tool("hysteresis_plot.py", os.path.join(rundir, "hysteresisUp", up[0]["case"]),
+             "--down-case", os.path.join(rundir, "hysteresisDown", down[0]["case"]),
+             "-o", os.path.join(out, "hysteresis.png"))
     case = os.path.join(rundir, "hysteresis", table["hysteresis"][0]["case"]) \
         if rundir and "hysteresis" in table else ""
     if case and os.path.isdir(case):
@@ -220,6 +353,7 @@ def main(rundir, out, indir=None):
         write_rows(os.path.join(out, "runs.csv"), runs)
     write_summary(out, table)
     if rundir:
+        archive_points(rundir, out, table)
         rolling_effect(rundir, out, table.get("vertical", []))
     else:
         for f in KEPT_TABLES:
