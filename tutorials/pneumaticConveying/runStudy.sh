@@ -54,8 +54,9 @@ sweep() {
 # The settings the study ran at, pinned (the defaults of this commit) so
 # that a later change of default neither reruns nor alters it
 P="--fixed dtFluid=5e-5 --fixed nDem=10 --fixed restitution=0.1 --fixed dampingMode=perPair"
-P="$P --fixed rollingLaw=own --fixed settleTime=0.5"
-P="$P --fixed constant/couplingProperties:voidFractionModel=divided"
+P="$P --fixed rollingLaw=own --fixed settleTime=0.5 --fixed dragUpdate=demStep"
+P="$P --fixed pTolerance=1e-6 --fixed pSmoother=GaussSeidel"
+# (the void fraction model, divided, is the family template's, not a key)
 V="--template $here/verticalPipe $P"
 H="--template $here/horizontalPipe $P"
 # the base point of the hysteresis, sensitivity and diagnostic runs
