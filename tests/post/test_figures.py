@@ -144,3 +144,42 @@ class UnitsTest(_util.TmpDirCase):
                                                  "dp": "Pa"})
         self.assertEqual(csvio.read_rows(new), csvio.read_rows(old))
         self.assertEqual(csvio.compare_csv(new, old), [])
+
+
+class StudyTablesTest(_util.TmpDirCase):
+    """Issue 19's side-by-side tables (collectStudy.comparison_tables) from
+    sweep rows: every row where it belongs, nothing invented for a point
+    that has not run."""
+
+    def test_comparison_tables(self):
+        import importlib.util
+        spec = importlib.util.spec_from_file_location(
+            "collectStudy", os.path.join(CONVEYING, "collectStudy.py"))
+        cs = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(cs)
+
+        def row(case, **kw):
+            r = dict(case=case, status="done", nParticles="1000", Ugas="14", friction="0.3",
+                     Q="0.18", Q_se="0.001", Qstar="1.0", regime="plug", QstarBound="1.1")
+            r.update({k: str(v) for k, v in kw.items()})
+            return r
+        table = {"vertical": [row("base"), row("other", nParticles=500)],
+                 "friction": [row("f8", friction=0.8, Q="0.07"),
+                              row("f5", friction=0.5, Q="0.12")],
+                 "frictionParticle": [row("pp", friction=0.8, frictionWall=0.3, Q="0.17")],
+                 "frictionWall": [row("pw", friction=0.3, frictionWall=0.8, Q="0.08",
+                                      status="failed")],
+                 "diagnostic": [row("d3", Q="0.25"), row("d8", friction=0.8, Q="0.2")],
+                 "steady15": [row("u15", Ugas=15, Q="0.2")]}
+        cs.comparison_tables(self.tmp, table)
+        split = csvio.read_rows(os.path.join(self.tmp, "friction_split.csv"), canonical=False)
+        self.assertEqual([r["case"] for r in split], ["base", "f8", "pp"])  # pw failed
+        diag = csvio.read_rows(os.path.join(self.tmp, "diagnostic_continuity.csv"),
+                               canonical=False)
+        self.assertEqual([(r["friction"], r["Q"], r["Q_diagnostic"]) for r in diag],
+                         [("0.3", "0.18", "0.25"), ("0.8", "0.07", "0.2")])
+        steady = csvio.read_rows(os.path.join(self.tmp, "steady_14_15.csv"), canonical=False)
+        self.assertEqual([r["Ugas"] for r in steady], ["14", "15"])
+        with open(os.path.join(self.tmp, "diagnostic_continuity.md")) as fh:
+            md = fh.read().split("\n")
+        self.assertEqual(md[2].split(" | ")[:2], ["| 0.3", "0.18 ± 0.001"])

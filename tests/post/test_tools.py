@@ -176,6 +176,40 @@ class TestSweepTables(_util.TmpDirCase):
             q = 100 * m * 0.5 * float(row["Ugas"]) / g.L
             self.assertAlmostEqual(float(row["Q"]), q, delta=q * 1e-6)
 
+    def test_hysteresis_two_runs(self):
+        # SPEC 7 A: one run up from 14 m/s, one down from 18 m/s (rampEnd),
+        # particles at half the gas velocity: each path's nine plateau means
+        # equal N m (U/2) / L
+        from granularpost import profiles
+        cases = {}
+        for name, u0, u1 in (("up", 14.0, 18.0), ("down", 18.0, 14.0)):
+            case = os.path.join(self.tmp, name)
+            p = dict(caseio.DEFAULT_PARAMETERS, pipeAxis="y", Ugas=u0, settleTime=0.5,
+                     rampStart=1.0, rampEnd=u1)
+            g = caseio.Geometry(p)
+            uf, _ = profiles.step_schedule(u0, u1, 0.5, 1.0, t0=1.0, back=False)
+            xa, xt = S.random_uniform(100, g, seed=1)
+            frames = [S.make_frame(g, xa, xt, vaxial=0.5 * uf(0.05 * k), step=500 * k)
+                      for k in range(0, 221)]
+            S.write_case(case, p, frames, 1e-4)
+            cases[name] = case
+        out = os.path.join(self.tmp, "h2.png")
+        r = run("hysteresis_plot.py", cases["up"], "--down-case", cases["down"], "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        rows = csvio.read_rows(os.path.join(self.tmp, "h2_plateaus.csv"), canonical=False)
+        m = frames[0].mass()[0]
+        for path, us in (("up", [14 + 0.5 * k for k in range(9)]),
+                         ("down", [18 - 0.5 * k for k in range(9)])):
+            got = [r for r in rows if r["path"] == path]
+            self.assertEqual([float(r["Ugas"]) for r in got], us)
+            for row in got:
+                q = 100 * m * 0.5 * float(row["Ugas"]) / g.L
+                self.assertAlmostEqual(float(row["Q"]), q, delta=q * 1e-6)
+        # two up paths are refused
+        r = run("hysteresis_plot.py", cases["up"], "--down-case", cases["up"], "-o", out)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("a second up path", r.stderr)
+
     def test_sensitivity_table(self):
         # a table with the old column names (flowRate, ...): read under the
         # suite's names (Q, Q_se, Qstar)
