@@ -12,10 +12,11 @@ tests), restitution (restitution <-> damping), references (the validation
 targets), sweeprun and
 tradestudy (sweeps and trade studies). Scene families: profiles, regime,
 pipeline, headline and continuity (conveying pipes; continuity: the
-bound on Q*), fluidizedbed (liquid beds).
+bound on Q*), fluidizedbed (liquid beds), attrition (the bulk-attrition
+diffusion model, SPEC eqs. (15)-(17), and its fit to W'(t)).
 Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 
-__all__ = ["casecopy", "caseio", "continuity", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
+__all__ = ["attrition", "casecopy", "caseio", "continuity", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
            "parameters", "pipecase", "pipeline", "plots", "profiles", "references", "regime",
            "restitution", "runrecord", "series", "stats", "sweeprun", "synthetic",
            "tradestudy"]

@@ -32,15 +32,18 @@ default 1e-12; each form is summed until a bound of its tail is <= eps):
   disjoint intervals of erfc).
 
 Per point the form with fewer terms is used: the Fourier form for large
-tau (one term at tau >= about 0.3), the image form for small tau (one
-term at tau <= about 0.009), where the Fourier form would need
-sqrt(ln(1/eps)/tau)/pi terms. Round-off adds about 1e-16 per term, so eps
-below 1e-15 is refused.
+tau (at eps = 1e-12: one term from tau = 0.28, none, W' = 1/2, from 2.7),
+the image form below tau = 0.083 (the short-time law alone below 0.0095),
+where the Fourier form would need sqrt(ln(1/eps)/tau)/pi terms; W' never
+takes more than 3 terms at eps = 1e-12. Round-off adds about 1e-16 per
+term, so eps below 1e-15 is refused. The Jacobian dW'/d ln D is summed
+with the same terms (its tails are bounded by the same exponentials, to
+about 1e2 eps).
 
 Fits (unweighted least squares on W', every point the same weight):
 
 * fit_diffusion: D by minimising S(ln D) = sum (W_i - W'(t_i; D))^2; ln D
-  because D can be anything from 1e-9 to 1e3 1/s: a grid on ln D around
+  because D can be anything from 1e-9 to 1e4 1/s: a grid on ln D around
   the median of the pointwise inversions brackets the minimum, golden
   section narrows it, Gauss-Newton with the analytic dW'/d ln D finishes.
   95 % interval ("ci", the one printed first): linearised on ln D,
@@ -179,7 +182,7 @@ def _wprime_terms(tau, eps):
 
 
 def _wp(tau, eps):
-    """W'(tau) and dW'/dtau for an array tau = D t >= 0 (eq. (17) and its
+    """W'(tau) and dW'/dtau for an array tau = D t >= 0 (SPEC eq. (17) and its
     derivative), with the forms and terms used. Points of one form are
     summed together with the largest count among them: more terms than a
     point needs only lower its error."""
@@ -322,7 +325,7 @@ _GAMMA = 2.0 - math.sqrt(2.0)
 
 
 def solve_fd(D, times, nx=200, nt=200, grading=2.0):
-    """Eq. (15) by finite differences: second-order central differences on a
+    """SPEC eq. (15) by finite differences: second-order central differences on a
     uniform grid of nx intervals in x, W(0) = 0, W(1) = 1, W(x, 0) = 0;
     TR-BDF2 in t (a Crank-Nicolson stage to t + gamma dt, then BDF2 to
     t + dt; second order and L-stable). Plain Crank-Nicolson keeps the
@@ -380,7 +383,8 @@ def solve_fd(D, times, nx=200, nt=200, grading=2.0):
 
 
 def fd_wprime(x, W):
-    """W'(t) of finite-difference profiles: trapezoidal integral over x."""
+    """W'(t) of finite-difference profiles (SPEC eq. (17) as the integral of
+    W over x), trapezoidal rule."""
     h = np.diff(x)
     return np.sum(0.5 * (W[:, 1:] + W[:, :-1]) * h, axis=1)
 

@@ -75,6 +75,8 @@ UNITS = {
     "phiPipe": "-", "QstarBound": "-", "aboveContinuityBound": "-",
     "framesAboveLocalContinuityBound": "-", "aboveLocalContinuityBound": "-",
     "s0": "m/s", "QstarBoundLocal": "-", "aboveLocal": "-",
+    # weight fraction attrited W'(t) (granularpost.attrition)
+    "W": "-",
     # caseParameters keys a sweep varies (the conveying schema's units)
     "nParticles": "-", "Ugas": "m/s", "restitution": "-", "friction": "-",
     "rollingFriction": "m", "settleTime": "s", "endTime": "s", "writeInterval": "s",

@@ -221,9 +221,10 @@ class TestFitDiffusion(unittest.TestCase):
         for c in (inside / n, inside_p / n):
             self.assertGreater(c, 0.915)
             self.assertLess(c, 0.985)
-        # the residual standard error estimates the noise (20 noisy points, 1
-        # parameter: its mean is 0.98 sigma; 300 seeds: 1 % spread)
-        self.assertAlmostEqual(np.mean(s) / self.SIGMA, 0.98, delta=0.04)
+        # the residual standard error estimates the noise: 19 noisy residuals
+        # (the t = 0 point is exact) over n - 1 = 20 give a mean of 0.96 sigma
+        # (measured 0.970; the spread of the mean over 300 seeds is 0.009)
+        self.assertAlmostEqual(np.mean(s) / self.SIGMA, 0.96, delta=0.03)
 
     def test_scale(self):
         # ln D is fitted: the same relative answer from 1e-9 to 1e4 1/s
@@ -334,6 +335,25 @@ class TestCommandLine(_util.TmpDirCase):
         self.assertEqual(len(doc["gwyn"]["residuals"]), len(tmin))
         self.assertEqual(doc["better"], "diffusion")
         self.assertGreater(os.path.getsize(png), 10000)
+
+    def test_units(self):
+        # the same series in s and fraction, in h and %, and without a units line
+        t = np.linspace(0.0, 7200.0, 13)
+        W = A.wprime(t, 3e-4)
+        a = self.write("a.csv", ["%r,%r" % (x, y) for x, y in zip(t, W)], units="time=s W=-")
+        b = self.write("b.csv", ["%r,%r" % (x / 3600.0, 100.0 * y) for x, y in zip(t, W)],
+                       units="time=h W=%")
+        c = self.write("c.csv", ["%r,%r" % (x, y) for x, y in zip(t, W)], units=None)
+        out = []
+        for src in (a, b, c):
+            js = src + ".json"
+            r = run_cli("fit", src, "--json", js)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            with open(js) as fh:
+                out.append(json.load(fh)["diffusion"]["D"])
+        for D in out:
+            self.assertAlmostEqual(D / 3e-4, 1.0, delta=1e-9)
+        self.assertIn("taken as s", r.stdout)
 
     def test_bad_input(self):
         good = ["0,0", "1,0.1", "2,0.15", "3,0.2"]
