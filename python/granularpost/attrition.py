@@ -107,9 +107,11 @@ def ierfc(z):
 # number of terms (tail bounds of the module docstring)
 # --------------------------------------------------------------------------
 def _bound_fourier_wp(nf, tau):
-    """Tail of the Fourier form of eq. (17) after its nf odd terms (n < m = 2 nf + 1)."""
-    m, a = 2 * nf + 1, _PI2 * tau
-    return 4.0 / _PI2 * math.exp(-m * m * a) / (m * m * -math.expm1(-4.0 * m * a))
+    """Tail of the Fourier form of eq. (17) after its nf odd terms (n < m = 2 nf + 1);
+    nf and tau may be arrays."""
+    m = 2.0 * np.asarray(nf, dtype=float) + 1.0
+    a = _PI2 * np.asarray(tau, dtype=float)
+    return 4.0 / _PI2 * np.exp(-m * m * a) / (m * m * -np.expm1(-4.0 * m * a))
 
 
 def _bound_image_wp(nj, tau):
@@ -169,14 +171,12 @@ def _wprime_terms(tau, eps):
     # the ceiling can land one short through round-off
     short = pref * np.exp(-(ni + 1.0) ** 2 / (4.0 * tau)) > eps
     ni[short] += 1
-    fourier = np.array([_bound_fourier_wp(int(n), float(x)) <= eps for n, x in zip(ni, tau)],
-                       dtype=bool)
+    fourier = _bound_fourier_wp(ni, tau) <= eps
     nf = np.full(len(tau), -1)
     k = 0
     while np.any(fourier & (nf < 0)):
         todo = np.flatnonzero(fourier & (nf < 0))
-        ok = [_bound_fourier_wp(k, float(tau[i])) <= eps for i in todo]
-        nf[todo[np.array(ok, dtype=bool)]] = k
+        nf[todo[_bound_fourier_wp(k, tau[todo]) <= eps]] = k
         k += 1
     return fourier, np.where(fourier, nf, ni)
 
@@ -614,6 +614,7 @@ def fit_gwyn(t, W, level=LEVEL):
     # residuals are weighted by 1/W, not the same as on W'
     lam = 1e-3
     S = sse(lnK, m)
+    err = np.seterr(over="ignore", invalid="ignore")  # a trial step may overflow: rejected
     for _ in range(200):
         f = model(lnK, m)
         r = W - f
@@ -632,6 +633,7 @@ def fit_gwyn(t, W, level=LEVEL):
             lam *= 10.0
         if not improved:
             break
+    np.seterr(**err)
     f = model(lnK, m)
     r = W - f
     n = len(t)
