@@ -12,10 +12,11 @@ tests), restitution (restitution <-> damping), references (the validation
 targets), sweeprun and
 tradestudy (sweeps and trade studies). Scene families: profiles, regime,
 pipeline, headline and continuity (conveying pipes; continuity: the
-bound on Q*), fluidizedbed (liquid beds).
+bound on Q*), fluidizedbed (liquid beds), vibratedbed (the vibrated
+liquid-fluidized bed, SPEC 7 F).
 Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 
 __all__ = ["casecopy", "caseio", "continuity", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
            "parameters", "pipecase", "pipeline", "plots", "profiles", "references", "regime",
            "restitution", "runrecord", "series", "stats", "sweeprun", "synthetic",
-           "tradestudy"]
+           "tradestudy", "vibratedbed"]
