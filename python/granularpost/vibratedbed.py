@@ -719,7 +719,7 @@ def load_case(case, dump_dir="DEM/post", pattern="dump.*.txt", dt=None, tmin=Non
 # --------------------------------------------------------------------------
 def analyse(data, base_t, base_z, width, thickness, d, rho_p, rho_f, mu_f, g=references.G,
             t_discard=5.0, window=3.0, n_windows=20, heights=(0.01, 0.05, 0.10),
-            window_height=2e-3, cell=(2e-3, 1e-3), n_min=20, phase_bins=1,
+            window_height=2e-3, cell=(2e-3, 1e-3), n_min=20, phase_bins=8,
             slice_height=2e-3, msd_bin=0.01, max_lag=3.0, fit_lags=(0.5, 2.0),
             origin_every=0.1, tags=None, n_tags=6, traj_durations=(6.0, 60.0),
             n_boot=200, x_lo=None):
@@ -807,18 +807,24 @@ def analyse(data, base_t, base_z, width, thickness, d, rho_p, rho_f, mu_f, g=ref
     dzc, dxc = cell
     xedges = xlo + dxc * np.arange(int(round(width / dxc)) + 1)
     zedges = zb + np.arange(0.0, top - zb + dzc, dzc)
-    groups = None
-    if phase_bins > 1:
-        th = (2 * math.pi * f * t[sel] + ph) % (2 * math.pi)
-        groups = np.minimum((th / (2 * math.pi) * phase_bins).astype(int), phase_bins - 1)
-    gt = granular_temperature(data["x"][sel], data["z"][sel], data["vx"][sel], data["vz"][sel],
-                              xedges, zedges, n_min=n_min, groups=groups)
-    gt["zc"] = gt["zc"] - zb
-    res["temperature"] = gt
-    m["temperatureHeight"] = metrics.entry(
-        {"height": gt["zc"], "T": gt["T_height"], "N": gt["N_height"]}, "m; m^2/s^2; -",
-        "granular temperature against height above the mean base (%g x %g m cells, cells "
-        "with N < %d masked, %d phase bin(s))" % (dzc, dxc, n_min, phase_bins))
+    # SPEC's T about each cell's time mean (the figure's), and about the
+    # cell's mean in each of phase_bins drive-phase bins: the bed's coherent
+    # heave with the drive counts as temperature in the first, not in the
+    # second
+    th = (2 * math.pi * f * t[sel] + ph) % (2 * math.pi)
+    for nb in (1, phase_bins) if phase_bins > 1 else (1,):
+        groups = np.minimum((th / (2 * math.pi) * nb).astype(int), nb - 1) if nb > 1 else None
+        gt = granular_temperature(data["x"][sel], data["z"][sel], data["vx"][sel],
+                                  data["vz"][sel], xedges, zedges, n_min=n_min, groups=groups)
+        gt["zc"] = gt["zc"] - zb
+        key = "temperatureHeight" + ("" if nb == 1 else "Phase%d" % nb)
+        res["temperature" + ("" if nb == 1 else "_phase")] = gt
+        m[key] = metrics.entry(
+            {"height": gt["zc"], "T": gt["T_height"], "N": gt["N_height"]}, "m; m^2/s^2; -",
+            "granular temperature against height above the mean base (%g x %g m cells, cells "
+            "with N < %d masked, fluctuations about the %s)" % (
+                dzc, dxc, n_min, "cell's time mean" if nb == 1 else
+                "cell's mean in each of %d drive-phase bins" % nb))
 
     # trajectories and dispersion
     zs = data["z"][sel].astype(float) - zb
@@ -931,7 +937,11 @@ def figures(res, data, outdir, n_snap=8):
             ax.set_xlabel("drive phase (deg; 0: base at its mean, moving up)")
             ax.set_ylabel(lab)
             sp = w[name + "_spec"]
-            axs[1, col].semilogy(sp["f"][1:], sp["psd"][1:], label="%g cm" % (100 * h))
+            ln, = axs[1, col].semilogy(sp["f"][1:], sp["psd"][1:], label="%g cm" % (100 * h))
+            for pk in w[name + "_peaks"]:
+                i = int(np.argmin(np.abs(sp["f"] - pk["frequency"])))
+                axs[1, col].plot(pk["frequency"], sp["psd"][i], "o" if pk["harmonic"] else "x",
+                                 color=ln.get_color(), ms=5, mfc="none")
             axs[1, col].set_xlabel("frequency (Hz; df = %.3g Hz)" % sp["df"])
             axs[1, col].set_ylabel("PSD of the %s (per Hz)" % lab.split(" (")[0])
     for ax in axs[1]:
@@ -940,7 +950,7 @@ def figures(res, data, outdir, n_snap=8):
     for ax in axs.ravel():
         ax.legend(fontsize=7)
     fig.suptitle("phase-matched averages (%d windows of %.3g s, +- SE) and Hann-windowed "
-                 "spectra; dotted: n f" % (res["windows"][hs[0]]["phi_pa"]["n_windows"],
+                 "spectra; dotted: n f; o: peak at a harmonic, x: other peak" % (res["windows"][hs[0]]["phi_pa"]["n_windows"],
                                            res["windows"][hs[0]]["phi_pa"]["length"]), fontsize=9)
     fig.tight_layout()
     out.append(os.path.join(outdir, "windows.png"))
@@ -956,8 +966,13 @@ def figures(res, data, outdir, n_snap=8):
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("height above the mean base (mm)")
     ax.set_title("cells with N < %d blank" % gt["n_min"], fontsize=8)
-    bx.plot(gt["T_height"], 1e3 * gt["zc"], "o-", ms=2)
+    bx.plot(gt["T_height"], 1e3 * gt["zc"], "o-", ms=2, label="about the time mean")
+    if res.get("temperature_phase") is not None:
+        gp = res["temperature_phase"]
+        bx.plot(gp["T_height"], 1e3 * gp["zc"], "s-", ms=2, label="about phase-bin means")
     bx.set_xlabel("T (m$^2$/s$^2$)")
+    bx.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
+    bx.legend(fontsize=7)
     out.append(os.path.join(outdir, "temperature.png"))
     fig.tight_layout()
     fig.savefig(out[-1], dpi=110)
@@ -973,6 +988,7 @@ def figures(res, data, outdir, n_snap=8):
             ax.plot(1e3 * tr["x"][:n, k], 1e3 * tr["z"][:n, k], lw=0.6,
                     label="id %d, R_g %.2g mm" % (tr["ids"][k], 1e3 * tr["Rg"][T]["Rg"][k]))
         ax.set_title("tagged particles over %.3g s" % tr["Rg"][T]["duration"], fontsize=9)
+        ax.set_xlim(1e3 * data["box"][0, 0], 1e3 * data["box"][0, 1])
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("height above the mean base (mm)")
         ax.legend(fontsize=6)
@@ -1017,7 +1033,8 @@ def main(argv=None):
                     "default caseParameters thickness, else the dump box's y extent")
     ap.add_argument("--n-min", type=int, default=20, help="temperature: fewest samples of a "
                     "cell")
-    ap.add_argument("--phase-bins", type=int, default=1, help="temperature: means per phase bin")
+    ap.add_argument("--phase-bins", type=int, default=8, help="temperature: also about the "
+                    "means in this many drive-phase bins (1: not)")
     ap.add_argument("--fit-lags", default="0.5,2.0", help="MSD fit window (s)")
     ap.add_argument("--max-lag", type=float, default=3.0)
     ap.add_argument("--tags", default=None, help="ids of the tagged particles (comma list)")

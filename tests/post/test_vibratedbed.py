@@ -465,6 +465,20 @@ class CommandLine(_util.TmpDirCase):
         # the beads' walks have D = 1e-6 m^2/s; the common oscillation's
         # share of the MSD has no slope over the whole periods of the fit
         self.assertLess(abs(m["dispersion"]["value"] / 1e-6 - 1), 5 * m["dispersion"]["se"] / 1e-6)
+        # the beads' velocities: the base's, 2 pi f A cos(2 pi f t), plus
+        # white noise of 0.01 m/s on vx and vz. About the cells' time
+        # means T = (2 x 0.01^2 + (2 pi f A)^2 / 2) / 2 = 1.888e-4 m^2/s^2;
+        # about 8 phase-bin means the heave leaves only its spread within
+        # a bin (about 5 % of T): 1.0-1.1e-4 (whole bed pooled, 5 %)
+        heave = (2 * math.pi * 2 * 1.5e-3) ** 2 / 2
+        for key, lo, hi in (("temperatureHeight", 0.95 * (2e-4 + heave) / 2,
+                             1.05 * (2e-4 + heave) / 2),
+                            ("temperatureHeightPhase8", 0.95e-4, 1.1e-4)):
+            T = np.array(m[key]["value"]["T"], dtype=float)
+            N = np.array(m[key]["value"]["N"], dtype=float)
+            ok = np.isfinite(T)
+            pooled = np.sum(T[ok] * N[ok]) / np.sum(N[ok])
+            self.assertTrue(lo < pooled < hi, (key, pooled))
         # the velocity window follows the base: amplitude 2 pi f A
         self.assertLess(abs(m["vzWindow10mmAmplitude1"]["value"] / (2 * math.pi * 2 * 1.5e-3)
                             - 1), 0.05)
