@@ -53,6 +53,7 @@ A_SCALING = 0.05  # Pa s: the study's 50 cP of the wavenumber scale (SPEC 7 F)
 # the drive: frequency, amplitude and phase of a sampled harmonic signal
 # --------------------------------------------------------------------------
 def _coarse_frequency(t, y):
+    # SPEC 7 F drive: the first guess of fit_harmonic
     # Hann-windowed, 8x zero-padded FFT peak refined by a parabola through
     # log |X| of the three top bins: within a few % of a bin of the true
     # frequency, well inside the Gauss-Newton basin (about 1/(4T))
@@ -191,19 +192,34 @@ def window_series(z, vz, r, z0, z1, width, thickness):
     return phi, v
 
 
-def space_time(z, r, edges, width, thickness):
+def space_time(z, r, edges, width, thickness, chunk=400):
     """Space-time diagram of the solid fraction (SPEC 7 F dense bands):
     phi[frame, slice] of horizontal slices between the heights ``edges``
-    (m), each spanning the channel, exact sphere-slab volumes.
+    (m), each spanning the channel, exact sphere-slab volumes (the parts of
+    spheres outside edges[0]..edges[-1] not counted).
     z: (n_frames, N) centre heights; r: (N,) radii."""
     z = np.atleast_2d(z)
+    nf, n = z.shape
     r = np.asarray(r, dtype=float)
     edges = np.asarray(edges, dtype=float)
-    out = np.empty((z.shape[0], len(edges) - 1))
-    for i in range(z.shape[0]):
-        below = volume_below(z[i][:, None], r[:, None], edges[None, :]).sum(axis=0)
-        out[i] = np.diff(below)
-    return out / (np.diff(edges)[None, :] * width * thickness)
+    ns = len(edges) - 1
+    # a sphere spans at most K slices: only the edges it reaches are
+    # evaluated (all N x n_edges of them cost 30 s a 1500 frames)
+    K = int(math.ceil(2 * r.max() / np.min(np.diff(edges)))) + 1
+    out = np.zeros(nf * ns)
+    for k0 in range(0, nf, chunk):
+        zc = np.asarray(z[k0:k0 + chunk], dtype=float)
+        rr = np.broadcast_to(r, zc.shape)
+        ilo = np.clip(np.searchsorted(edges, zc - rr, side="right") - 1, 0, ns - 1)
+        frame = (k0 + np.arange(zc.shape[0]))[:, None] * ns
+        prev = volume_below(zc, rr, edges[ilo])
+        for j in range(K):
+            s = ilo + j
+            top = volume_below(zc, rr, edges[np.minimum(s + 1, ns)])
+            ok = s < ns
+            out += np.bincount((frame + s)[ok], (top - prev)[ok], minlength=nf * ns)
+            prev = top
+    return out.reshape(nf, ns) / (np.diff(edges)[None, :] * width * thickness)
 
 
 # --------------------------------------------------------------------------
@@ -219,7 +235,10 @@ def phase_windows(f, phase, t_discard, window=3.0, n_windows=20):
     n_per = max(1, int(round(window * f)))
     length = n_per / f
     th = 2 * math.pi * f * t_discard + phase
-    t0 = t_discard + ((-th) % (2 * math.pi)) / (2 * math.pi * f)
+    delta = (-th) % (2 * math.pi)
+    if delta > 2 * math.pi * (1 - 1e-9):
+        delta = 0.0  # t_discard at phase 0 to rounding: start there, not a period later
+    t0 = t_discard + delta / (2 * math.pi * f)
     return t0 + length * np.arange(n_windows), length
 
 
@@ -551,7 +570,7 @@ def msd_by_height(z, dt, edges, max_lag, fit_lags, origin_every, n_boot=200, see
 
     def estimate(wts):
         # wts (B, npart) particle weights: MSD per bin and lag, then D
-        num = np.einsum("bp,pkl->bkl", wts, S)
+        num = (wts @ S.reshape(npart, -1)).reshape(len(wts), nb, nl)
         den = wts @ C
         with np.errstate(invalid="ignore", divide="ignore"):
             m = num / den[:, :, None]
@@ -588,7 +607,7 @@ def msd_by_height(z, dt, edges, max_lag, fit_lags, origin_every, n_boot=200, see
 # --------------------------------------------------------------------------
 def read_dump_fast(path, need=("id", "x", "y", "z", "vx", "vy", "vz", "radius")):
     """(step, box, {column: array}) of a one-frame LIGGGHTS dump custom text
-    file, parsed with numpy (a scene's 6000 frames of 2500 beads in about a
+    file (SPEC 7 F: the scene's dump every 0.01 s), parsed with numpy (a scene's 6500 frames of 2500 beads in about half a
     minute); KeyError naming the file and the column when one is missing."""
     with open(path) as fh:
         head = [fh.readline() for _ in range(9)]
@@ -610,8 +629,9 @@ def read_dump_fast(path, need=("id", "x", "y", "z", "vx", "vy", "vz", "radius"))
 
 
 def dem_time_step(case, dt=None):
-    """DEM time step (s): given, else DEM/post/dt, else caseParameters
-    dtFluid / nDem (the suite's cases)."""
+    """DEM time step (s) that times the dumps (SPEC 7 F, SPEC section 1):
+    given, else DEM/post/dt, else caseParameters dtFluid / nDem (the
+    suite's cases)."""
     if dt is not None:
         return float(dt)
     f = os.path.join(case, "DEM", "post", "dt")
@@ -627,6 +647,7 @@ def dem_time_step(case, dt=None):
 
 
 def _params(case):
+    # SPEC 7 F's bead and fluid (d, rhoP, rhoF, nuF): from the case that ran
     path = os.path.join(case, "caseParameters")
     if not os.path.exists(path):
         raise FileNotFoundError("%s: no such file (the case's parameters: d, rhoP, rhoF, nuF)"
@@ -637,6 +658,7 @@ def _params(case):
 
 
 def need(p, key, what):
+    # a SPEC 7 F parameter the run must declare: no default stands in for it
     if key not in p:
         raise KeyError("%s: keyword %s (%s) missing" % (p.get("_source", "caseParameters"),
                                                          key, what))
@@ -644,7 +666,8 @@ def need(p, key, what):
 
 
 def read_base(path, time_column="time", position_column="z"):
-    """(t, z_base) of the base's record: whitespace columns, '#' comments;
+    """(t, z_base) of the base's record (SPEC 7 F: the base oscillates
+    harmonically; its record is the acceptance check): whitespace columns, '#' comments;
     the title line '# time zBase ...' (as fix print writes it) names the
     columns, else time_column / position_column are 0-based indices."""
     if not os.path.exists(path):
@@ -677,7 +700,8 @@ def read_base(path, time_column="time", position_column="z"):
 
 
 def load_case(case, dump_dir="DEM/post", pattern="dump.*.txt", dt=None, tmin=None):
-    """All frames of a case as (n_frames, N) arrays, sorted by id and time:
+    """All frames of a case (SPEC 7 F dumps) as (n_frames, N) arrays,
+    sorted by id and time:
     dict t, x, z, vx, vz (float32 arrays but t), radius (N,), ids, box."""
     d = os.path.join(case, dump_dir)
     files = glob.glob(os.path.join(d, pattern))
@@ -724,9 +748,18 @@ def analyse(data, base_t, base_z, width, thickness, d, rho_p, rho_f, mu_f, g=ref
             origin_every=0.1, tags=None, n_tags=6, traj_durations=(6.0, 60.0),
             n_boot=200, x_lo=None):
     """Runs every SPEC 7 F measure on loaded frames (load_case) and the
-    base's record; returns (results dict, the metrics.json entries)."""
+    base's record; returns (results dict, the metrics.json entries).
+    Frames and base samples before t_discard (s) are the start-up, left
+    out of everything."""
     res = {}
     m = {}
+    # the drive after the start-up only: a base that ramps up or starts
+    # from rest would bias the amplitude
+    after = np.asarray(base_t) >= t_discard - 1e-9
+    if after.sum() < 8:
+        raise ValueError("the base's record holds %d samples after the start-up (%g s)"
+                         % (int(after.sum()), t_discard))
+    base_t, base_z = np.asarray(base_t)[after], np.asarray(base_z)[after]
     base = fit_harmonic(base_t, base_z)
     f, ph, zb = base["frequency"], base["phase"], base["mean"]
     res["base"] = base
@@ -874,7 +907,10 @@ def analyse(data, base_t, base_z, width, thickness, d, rho_p, rho_f, mu_f, g=ref
 
 
 def figures(res, data, outdir, n_snap=8):
-    """Every figure of the scene into outdir; returns the paths."""
+    """Every SPEC 7 F figure into outdir (snapshots over one drive period
+    coloured by vertical velocity, space-time diagram, phase averages and
+    spectra, temperature map and profile, trajectories and MSD); returns
+    the paths."""
     from . import plots  # noqa: F401  (Agg backend)
     import matplotlib.pyplot as plt
     from matplotlib.collections import EllipseCollection
@@ -1010,6 +1046,7 @@ def figures(res, data, outdir, n_snap=8):
 
 
 def main(argv=None):
+    # SPEC 7 F outputs of one case: metrics.json and the figures
     ap = argparse.ArgumentParser(prog="python3 -m granularpost.vibratedbed",
                                  description="SPEC 7 F measures of a vibrated-bed case")
     ap.add_argument("case")

@@ -43,6 +43,20 @@ class WindowVolume(unittest.TestCase):
         solid = st.sum(axis=1) * 2e-3 * 0.02 * 1e-3
         np.testing.assert_allclose(solid, 50 * 4 / 3 * math.pi * self.R ** 3, rtol=1e-12)
 
+    def test_space_time_against_every_cut(self):
+        # the diagram evaluates only the edges a sphere reaches: the same
+        # as cutting every sphere with every slice (to 1e-12), spheres
+        # sticking out of the range included, unequal slices, two radii
+        rng = np.random.default_rng(1)
+        z = rng.uniform(-2e-3, 22e-3, (7, 60))
+        r = np.where(np.arange(60) % 2, self.R, 1.6 * self.R)
+        edges = np.array([0, 1e-3, 2.5e-3, 4e-3, 6e-3, 8e-3, 10e-3, 12e-3, 15e-3, 20e-3])
+        st = vb.space_time(z, r, edges, 0.02, 1e-3, chunk=3)
+        brute = np.array([[vb.cap_volume(z[f], r, a, b).sum() for a, b in zip(edges[:-1],
+                                                                            edges[1:])]
+                          for f in range(7)]) / (np.diff(edges) * 0.02 * 1e-3)
+        np.testing.assert_allclose(st, brute, rtol=1e-12, atol=1e-14)
+
     def test_window_fraction_and_velocity(self):
         # one bead centred in a 2 mm x 2 cm x 1 mm window: phi = V_p / 4e-8
         # m^3; the velocity is the volume-weighted mean of the beads cut
