@@ -118,9 +118,11 @@ def fit_harmonic(t, y, f0=None, max_iter=50):
     ga = np.array([0, a / amp, b / amp, 0]) if amp > 0 else np.zeros(4)
     gp = np.array([0, b / amp ** 2, -a / amp ** 2, -tm]) if amp > 0 else np.zeros(4)
     return {
-        "frequency": w / (2 * math.pi), "frequency_se": math.sqrt(max(cov[3, 3], 0)) / (2 * math.pi),
+        "frequency": w / (2 * math.pi),
+        "frequency_se": math.sqrt(max(cov[3, 3], 0)) / (2 * math.pi),
         "amplitude": amp, "amplitude_se": math.sqrt(max(ga @ cov @ ga, 0)),
-        "phase": float((psi - w * tm) % (2 * math.pi)), "phase_se": math.sqrt(max(gp @ cov @ gp, 0)),
+        "phase": float((psi - w * tm) % (2 * math.pi)),
+        "phase_se": math.sqrt(max(gp @ cov @ gp, 0)),
         "mean": c, "mean_se": math.sqrt(max(cov[0, 0], 0)),
         "rms_residual": math.sqrt(float(r @ r) / n), "n": n,
     }
@@ -607,8 +609,9 @@ def msd_by_height(z, dt, edges, max_lag, fit_lags, origin_every, n_boot=200, see
 # --------------------------------------------------------------------------
 def read_dump_fast(path, need=("id", "x", "y", "z", "vx", "vy", "vz", "radius")):
     """(step, box, {column: array}) of a one-frame LIGGGHTS dump custom text
-    file (SPEC 7 F: the scene's dump every 0.01 s), parsed with numpy (a scene's 6500 frames of 2500 beads in about half a
-    minute); KeyError naming the file and the column when one is missing."""
+    file (SPEC 7 F: the scene's dump every 0.01 s), parsed with numpy (4 ms
+    for 2500 beads: the scene's 6500 frames in about half a minute);
+    KeyError naming the file and the column when one is missing."""
     with open(path) as fh:
         head = [fh.readline() for _ in range(9)]
         if not head[0].startswith("ITEM: TIMESTEP") or not head[8].startswith("ITEM: ATOMS"):
@@ -985,9 +988,10 @@ def figures(res, data, outdir, n_snap=8):
             ax.axvline(n * f, color="k", lw=0.5, ls=":")
     for ax in axs.ravel():
         ax.legend(fontsize=7)
+    pa0 = res["windows"][hs[0]]["phi_pa"]
     fig.suptitle("phase-matched averages (%d windows of %.3g s, +- SE) and Hann-windowed "
-                 "spectra; dotted: n f; o: peak at a harmonic, x: other peak" % (res["windows"][hs[0]]["phi_pa"]["n_windows"],
-                                           res["windows"][hs[0]]["phi_pa"]["length"]), fontsize=9)
+                 "spectra; dotted: n f; o: peak at a harmonic, x: other peak"
+                 % (pa0["n_windows"], pa0["length"]), fontsize=9)
     fig.tight_layout()
     out.append(os.path.join(outdir, "windows.png"))
     fig.savefig(out[-1], dpi=110)

@@ -137,9 +137,10 @@ class PhaseAverage(unittest.TestCase):
 
 class Spectrum(unittest.TestCase):
     def test_harmonics_and_an_alien(self):
-        # drive 2 Hz: amplitudes 0.05, 0.02, 0.01 at 1-3 f, and 0.03 at 7.1 Hz
-        # (not a harmonic, clear of the harmonics' Hann lobes), white noise 0.01 (PSD 2e-6 /Hz against
-        # 1e-4 at the weakest harmonic's peak); 20 windows of 3 s:
+        # drive 2 Hz: amplitudes 0.05, 0.02, 0.01 at 1-3 f, and 0.03 at
+        # 7.1 Hz (not a harmonic, clear of the harmonics' Hann lobes), white
+        # noise 0.01 (PSD 2e-6 /Hz against 1e-4 at the weakest harmonic's
+        # peak); 20 windows of 3 s:
         # df = 1/3 Hz. Peaks at n f to a tenth of df (all on bins), each
         # peak's power (three bins, background removed) within 10 % of a^2/2
         rng = np.random.default_rng(5)
@@ -426,7 +427,7 @@ def synthetic_case(case, f=2.0, A=1.5e-3, T=8.0, n=120, base_file="base.dat"):
     oscillating with the base plus its own random walk, dumps every 0.01 s
     (DEM step 1e-4 s), the base's record as fix print writes it."""
     rng = np.random.default_rng(21)
-    dt_dem, every = 1e-4, 100
+    every = 100  # DEM steps of 1e-4 s a dump
     nf = int(round(T / 0.01)) + 1
     t = np.arange(nf) * 0.01
     x0 = rng.uniform(0.5e-3, 19.5e-3, n)
