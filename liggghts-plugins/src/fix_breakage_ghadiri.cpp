@@ -3,6 +3,7 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "gf_args.h"
@@ -12,6 +13,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "region.h"
 #include "update.h"
 
 #include <algorithm>
@@ -32,7 +34,10 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       restarted_(false), particles_(true), walls_(new gfPlugins::WallSet(lmp)),
       list_(nullptr), restartTime_(0), restartStep_(0), nChip_(0), nFrag_(0),
       nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
-      overlapMax_(0.01), waitMax_(2000), nBlocked_(0) {
+      planeAxis_(-1), planeZ0_(0), start_(0), outlet_(nullptr), outletMass_(0),
+      nOutlet_(0), mass0_(0), mass0Set_(false), growSpeed_(0.1), growMax_(0.05),
+      rTrue_(nullptr), maxGrowOverlap_(0), growSince_(0), overlapMax_(0.01),
+      waitMax_(2000), nBlocked_(0) {
   gfPlugins::ArgParser args(error, style);
   args.real("v_chip", p_.vChip, Range::above(0.0)).info("m/s");
   args.real("v_frag", p_.vFrag, Range::above(0.0)).info("m/s");
@@ -42,19 +47,32 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       .info("overlap / smaller diameter");
   args.integer("wait_max", waitMax_, Range::atLeast(0.0)).info("steps");
   args.text("file", fileName_).info("a file name");
+  args.text("log", fileName_).info("a file name (same as 'file')");
+  args.wordReal("plane", planeAxis_, {"x", "y", "z"}, planeZ0_)
+      .info("the slab's mid-plane: axis and position, m");
+  args.real("start", start_, Range::atLeast(0.0)).info("simulation time, s");
+  args.text("outlet", outletId_).info("a region ID");
+  args.real("grow_speed", growSpeed_, Range::above(0.0))
+      .info("m/s, growth of planar pieces to their true radius");
+  args.real("grow_max", growMax_, Range::above(0.0))
+      .info("overlap / smaller diameter above which growth pauses");
   walls_->addKeywords(args);
   args.yesNo("particles", particles_);
   args.parse(narg, arg);
   if (!(p_.vChip < p_.vFrag))
     args.fail("keywords 'v_chip' and 'v_frag' must satisfy v_chip < v_frag");
 
+  if (args.given("file") && args.given("log"))
+    args.fail("keywords 'file' and 'log' are the same; give one");
   npart_ = nullptr;
   part_ = nullptr;
   contactsKnown_ = false;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
-  for (int i = 0; i < atom->nlocal; ++i)
+  for (int i = 0; i < atom->nlocal; ++i) {
     npart_[i] = 0;
+    rTrue_[i] = 0.0;
+  }
   create_attribute = 1;
 
   nevery = 1;
@@ -63,7 +81,7 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
   restart_global = 1;
   rad_mass_vary_flag = 1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 15;
   global_freq = 1;
   extvector = 0;
 }
@@ -72,6 +90,7 @@ FixBreakageGhadiri::~FixBreakageGhadiri() {
   atom->delete_callback(id, 0);
   memory->destroy(npart_);
   memory->destroy(part_);
+  memory->destroy(rTrue_);
   if (fp_)
     fclose(fp_);
   delete walls_;
@@ -89,20 +108,52 @@ void FixBreakageGhadiri::openLog() {
                        fileName_)
                           .c_str());
   if (!restarted_)
-    fprintf(
-        fp_,
-        "# step time onset_step x y z v_s mechanism(1=chip,2=frag) d_mother "
-        "d_mother_after d_s n_pieces d_remainder fines_mass "
-        "partner(tag|-1-wall) overlap_rel mother_tag  (mechanism 0 = "
-        "dropped: no room within overlap_max after wait_max steps)\n");
+    fprintf(fp_,
+            "# step time[s] onset_step x[m] y[m] z[m] v_s[m/s] "
+            "mechanism(chipping|fragmentation|dropped) d_mother[m] "
+            "d_mother_after[m] d_s[m] n_pieces d_remainder[m] fines_mass[kg] "
+            "partner(tag|-1-wall) overlap_rel[-] mother_tag scale[-]  "
+            "(x y z: the mother's centre; sizes are true diameters, "
+            "inserted at scale times them and grown; dropped: no room "
+            "within overlap_max after wait_max steps)\n");
   fflush(fp_);
 }
 
 void FixBreakageGhadiri::init() {
   if (comm->nprocs > 1)
-    error->all(FLERR, "Fix breakage/ghadiri supports serial runs only (its "
-                      "contact-onset memory is not migrated between "
-                      "processors)");
+    error->all(FLERR,
+               "Fix breakage/ghadiri is serial: run it on 1 processor (the "
+               "contact-onset memory and the pending impacts are kept by the "
+               "processor that owns the mother and are not migrated with "
+               "it, and the pieces are inserted and checked for overlap "
+               "against that processor's atoms only)");
+  if (!outletId_.empty()) {
+    const int ir = domain->find_region(outletId_.c_str());
+    if (ir < 0)
+      error->all(FLERR, ("Fix breakage/ghadiri: keyword 'outlet' names "
+                         "region '" +
+                         outletId_ + "', which does not exist")
+                            .c_str());
+    outlet_ = domain->regions[ir];
+  }
+  // A box about one particle thick is a pseudo-2D slab: the 3-D layout
+  // would put pieces out of its mid-plane
+  double rmax = 0.0, rall = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    rmax = std::max(rmax, atom->radius[i]);
+  MPI_Allreduce(&rmax, &rall, 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int k = 0; k < 3 && planeAxis_ < 0; ++k)
+    if (rall > 0.0 && domain->prd[k] < 3.0 * rall && comm->me == 0)
+      error->warning(FLERR, ("Fix breakage/ghadiri: the box is about one "
+                             "particle thick along " +
+                             std::string(1, "xyz"[k]) +
+                             "; without keyword 'plane' the pieces are laid "
+                             "out in 3-D, out of a slab's mid-plane")
+                                .c_str());
+  if (planeAxis_ >= 0 && (planeZ0_ < domain->boxlo[planeAxis_] ||
+                          planeZ0_ > domain->boxhi[planeAxis_]))
+    error->all(FLERR, "Fix breakage/ghadiri: keyword 'plane' puts the "
+                      "mid-plane outside the simulation box");
   if (!atom->rmass_flag || !atom->radius_flag)
     error->all(FLERR, "Fix breakage/ghadiri needs atom_style sphere");
   walls_->init();
@@ -117,14 +168,98 @@ void FixBreakageGhadiri::setup(int) {
   if (!contactsKnown_)
     detect(false);
   contactsKnown_ = true;
+  if (!mass0Set_) {
+    mass0_ = particleMass() + finesMass_ + outletMass_;
+    mass0Set_ = true;
+  }
+}
+
+double FixBreakageGhadiri::particleMass() const {
+  double m = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit)
+      m += atom->rmass[i];
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+void FixBreakageGhadiri::addOutletMass(double m, int count) {
+  outletMass_ += m;
+  nOutlet_ += count;
+}
+
+// The size a particle has for the law: its true one while it grows.
+double FixBreakageGhadiri::trueDiameter(int i) const {
+  return 2.0 * (rTrue_[i] > 0.0 ? rTrue_[i] : atom->radius[i]);
+}
+
+// Planar pieces grow toward their true radius; growth pauses while the
+// atom overlaps anything by more than grow_max of the smaller diameter
+// (ovAtom_ from this step's detect()), so a piece boxed in by its
+// neighbours waits for room instead of building up contact energy. The
+// mass does not change (it is exact from insertion on). The neighbour lists
+// hold every pair within r_i + r_j + skin at their build: growth since the
+// last build is kept below a quarter of the skin by forcing a rebuild.
+void FixBreakageGhadiri::grow() {
+  if (neighbor->ago == 0)
+    growSince_ = 0.0;
+  const double dr = growSpeed_ * update->dt;
+  double *radius = atom->radius;
+  double grown = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(rTrue_[i] > 0.0))
+      continue;
+    maxGrowOverlap_ = std::max(maxGrowOverlap_, ovAtom_[i]);
+    if (ovAtom_[i] > growMax_)
+      continue;
+    const double step = std::min(dr, rTrue_[i] - radius[i]);
+    radius[i] += step;
+    grown = std::max(grown, step);
+    if (!(radius[i] < rTrue_[i])) {
+      radius[i] = rTrue_[i];
+      rTrue_[i] = 0.0;
+    }
+  }
+  double all = 0.0;
+  MPI_Allreduce(&grown, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  growSince_ += all;
+  if (growSince_ > 0.25 * neighbor->skin)
+    next_reneighbor = update->ntimestep + 1;
 }
 
 void FixBreakageGhadiri::end_of_step() {
-  detect(true);
+  detect(simTime() >= start_);
+  grow();
   int n = static_cast<int>(pending_.size()), nall = 0;
+  if (outlet_) {
+    outlet_->prematch();
+    for (int i = 0; i < atom->nlocal; ++i)
+      if ((atom->mask[i] & groupbit) && outlet_->match(atom->x[i])) {
+        ++n;
+        break;
+      }
+  }
   MPI_Allreduce(&n, &nall, 1, MPI_INT, MPI_SUM, world);
   if (nall > 0)
     next_reneighbor = update->ntimestep + 1;
+}
+
+// Owned atoms of the group inside the outlet region: their mass goes to the
+// outlet counter; appended to toDelete (returns how many).
+int FixBreakageGhadiri::removeAtOutlet(std::vector<int> &toDelete) {
+  if (!outlet_)
+    return 0;
+  outlet_->prematch();
+  int n = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && outlet_->match(atom->x[i]) &&
+        std::find(toDelete.begin(), toDelete.end(), i) == toDelete.end()) {
+      toDelete.push_back(i);
+      outletMass_ += atom->rmass[i];
+      nOutlet_ += 1.0;
+      ++n;
+    }
+  return n;
 }
 
 void FixBreakageGhadiri::detect(bool record) {
@@ -136,6 +271,7 @@ void FixBreakageGhadiri::detect(bool record) {
   const int nlocal = atom->nlocal;
   pending_.clear();
   ncur_.assign(nlocal, 0);
+  ovAtom_.assign(nlocal, 0.0);
   cur_.resize(static_cast<size_t>(nlocal) * kMaxPartners);
 
   auto isNew = [&](int i, int partner) { return !hasContact(i, partner); };
@@ -179,6 +315,10 @@ void FixBreakageGhadiri::detect(bool record) {
         double n[3], overlap;
         if (!gfPlugins::touching(x, radius, i, j, n, overlap))
           continue;
+        const double ov = overlap / (2.0 * std::min(radius[i], radius[j]));
+        ovAtom_[i] = std::max(ovAtom_[i], ov);
+        if (j < nlocal)
+          ovAtom_[j] = std::max(ovAtom_[j], ov);
         // SPEC section 6: v_s is the normal part of the relative velocity
         const double vs =
             std::fabs((v[i][0] - v[j][0]) * n[0] + (v[i][1] - v[j][1]) * n[1] +
@@ -199,6 +339,7 @@ void FixBreakageGhadiri::detect(bool record) {
       const double vs =
           std::fabs((v[i][0] - c.v[0]) * c.n[0] + (v[i][1] - c.v[1]) * c.n[1] +
                     (v[i][2] - c.v[2]) * c.n[2]);
+      ovAtom_[i] = std::max(ovAtom_[i], c.overlap / (2.0 * radius[i]));
       consider(i, -1 - c.key, vs, c.n);
     });
   for (int i = 0; i < nlocal; ++i) {
@@ -242,17 +383,18 @@ void FixBreakageGhadiri::pre_exchange() {
   // ghost slots, and pieces placed earlier in this call must count too.
   bodies_.clear();
   double rmax = 0.0;
-  for (int j = 0; j < atom->nlocal + atom->nghost; ++j) {
-    Body b = {{atom->x[j][0], atom->x[j][1], atom->x[j][2]},
-              atom->radius[j],
-              atom->tag[j]};
-    bodies_.push_back(b);
-    rmax = std::max(rmax, atom->radius[j]);
-  }
-  // Candidate axes for the layout: the direction away from the impact
+  if (!pending_.empty())
+    for (int j = 0; j < atom->nlocal + atom->nghost; ++j) {
+      Body b = {{atom->x[j][0], atom->x[j][1], atom->x[j][2]},
+                atom->radius[j],
+                atom->tag[j]};
+      bodies_.push_back(b);
+      rmax = std::max(rmax, atom->radius[j]);
+    }
+  // Candidate axes for the 3-D layout: the direction away from the impact
   // partner first (usually free right after a rebound), then a Fibonacci
-  // set of 48 directions.
-  const int nDir = 48;
+  // set of 48 directions. The planar layout turns in its plane instead.
+  const int nDir = 48, nAngle = 24;
   std::vector<std::array<double, 3>> dirs;
   for (int q = 0; q < nDir; ++q) {
     const double zq = 1.0 - (2.0 * q + 1.0) / nDir;
@@ -262,30 +404,12 @@ void FixBreakageGhadiri::pre_exchange() {
   }
   std::vector<Event> retry;
 
-  std::vector<L::Piece> pieces, trial;
+  std::vector<L::Piece> pieces, trial, lay;
   std::vector<int> near;
-  for (const Event &e : pending_) {
-    const int i = e.i;
-    if (i >= atom->nlocal || atom->tag[i] != e.tag)
-      continue;
-    const double m0 = atom->rmass[i];
-    const double d0 = 2.0 * atom->radius[i];
-    const double rho = m0 / L::sphereVolume(d0);
-    const L::BreakResult br = L::ghadiriBreak(p_, rho, e.vs, d0);
-    if (br.mode == L::NO_BREAK)
-      continue;
-    const double c[3] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
-    std::vector<L::Piece> local;
-    const double renc = L::localLayout(br, d0, local);
-    double protrusion =
-        local.empty() ? 0.0 : L::orientLayout(local, renc, d0, e.n, pieces);
-    if (local.empty())
-      pieces.clear();
-    // bodies that any layout could reach: within R + 2 protrusion + rmax
+  auto findNear = [&](const double *c, double reach, int self) {
     near.clear();
-    const double reach = 0.5 * d0 + 2.0 * protrusion + rmax;
     for (size_t b = 0; b < bodies_.size(); ++b) {
-      if (bodies_[b].tag == e.tag)
+      if (bodies_[b].tag == self)
         continue;
       double d2 = 0.0;
       for (int k = 0; k < 3; ++k)
@@ -293,14 +417,113 @@ void FixBreakageGhadiri::pre_exchange() {
       if (d2 < reach * reach)
         near.push_back(static_cast<int>(b));
     }
-    double score = placementScore(pieces, c, near);
-    for (int q = 0; q < nDir && score > 0.0; ++q) {
-      const double tp = L::orientLayout(local, renc, d0, dirs[q].data(), trial);
-      const double ts = placementScore(trial, c, near);
-      if (ts < score) {
-        score = ts;
-        pieces.swap(trial);
-        protrusion = tp;
+  };
+  for (const Event &e : pending_) {
+    const int i = e.i;
+    if (i >= atom->nlocal || atom->tag[i] != e.tag)
+      continue;
+    const double m0 = atom->rmass[i];
+    const double d0 = trueDiameter(i);
+    const double rho = m0 / L::sphereVolume(d0);
+    const L::BreakResult br = L::ghadiriBreak(p_, rho, e.vs, d0);
+    if (br.mode == L::NO_BREAK)
+      continue;
+    double c[3] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+    double scale = 1.0; // inserted size / true size of every piece
+    double score = -1.0;
+    if (planeAxis_ >= 0) {
+      // Planar: centres in the mid-plane, inside the mother's section
+      // there, laid out without contact (shrunk by planarLayout when they
+      // do not fit at true size); the in-plane direction away from the
+      // partner first, then turned in 24 steps; if a layout still overlaps
+      // a neighbour by more than overlap_max it is shrunk about the centre.
+      const int ax = planeAxis_;
+      const double R = atom->radius[i];
+      const double h = c[ax] - planeZ0_;
+      double rc = std::max(std::sqrt(std::max(R * R - h * h, 0.0)), 0.5 * R);
+      c[ax] = planeZ0_;
+      // The mother may be pressed into a wall (a soft spring at a fast
+      // impact) or reach out of the box: keep the layout's disk on the
+      // inner side of every wall it touches (radius at most the distance
+      // from the centre to the wall) and inside the box along the
+      // non-periodic axes, so no piece starts behind a wall or outside.
+      wc_.clear();
+      walls_->contactsAt(c, R, wc_);
+      for (const gfPlugins::WallContact &w : wc_)
+        rc = std::min(rc, R - w.overlap);
+      for (int k = 0; k < 3; ++k)
+        if (k != ax && !domain->periodicity[k])
+          rc = std::min(
+              rc, std::min(c[k] - domain->boxlo[k], domain->boxhi[k] - c[k]));
+      rc = std::max(rc, 0.05 * R);
+      double u0[3] = {e.n[0], e.n[1], e.n[2]};
+      u0[ax] = 0.0;
+      double len = std::sqrt(u0[0] * u0[0] + u0[1] * u0[1] + u0[2] * u0[2]);
+      if (!(len > 1e-9)) {
+        u0[0] = u0[1] = u0[2] = 0.0;
+        u0[(ax + 1) % 3] = 1.0;
+        len = 1.0;
+      }
+      for (int k = 0; k < 3; ++k)
+        u0[k] /= len;
+      double w0[3] = {0.0, 0.0, 0.0};
+      w0[(ax + 1) % 3] = -u0[(ax + 2) % 3];
+      w0[(ax + 2) % 3] = u0[(ax + 1) % 3];
+      findNear(c, R + rmax, e.tag);
+      double s = 1.0;
+      for (int q = 0; q < nAngle && (q == 0 || score > 0.0); ++q) {
+        const double th = 2.0 * M_PI * q / nAngle;
+        double u[3];
+        for (int k = 0; k < 3; ++k)
+          u[k] = std::cos(th) * u0[k] + std::sin(th) * w0[k];
+        const double ts = L::planarLayout(br, rc, ax, u, lay);
+        trial = lay;
+        for (L::Piece &pc : trial)
+          pc.d *= ts;
+        const double sc = placementScore(trial, c, near);
+        if (q == 0 || sc < score) {
+          score = sc;
+          pieces = lay;
+          s = ts;
+        }
+      }
+      double t = 1.0;
+      for (int q = 1; q <= 9 && score > overlapMax_; ++q) {
+        const double tq = 1.0 - 0.1 * q;
+        trial = pieces;
+        for (L::Piece &pc : trial) {
+          for (int k = 0; k < 3; ++k)
+            pc.x[k] *= tq;
+          pc.d *= s * tq;
+        }
+        const double sc = placementScore(trial, c, near);
+        if (sc <= overlapMax_) {
+          score = sc;
+          t = tq;
+        }
+      }
+      if (!(score > overlapMax_))
+        for (L::Piece &pc : pieces)
+          for (int k = 0; k < 3; ++k)
+            pc.x[k] *= t;
+      scale = s * t;
+    } else {
+      std::vector<L::Piece> local;
+      const double renc = L::localLayout(br, d0, local);
+      double protrusion =
+          local.empty() ? 0.0 : L::orientLayout(local, renc, d0, e.n, pieces);
+      if (local.empty())
+        pieces.clear();
+      // bodies that any layout could reach: within R + 2 protrusion + rmax
+      findNear(c, 0.5 * d0 + 2.0 * protrusion + rmax, e.tag);
+      score = placementScore(pieces, c, near);
+      for (int q = 0; q < nDir && score > 0.0; ++q) {
+        L::orientLayout(local, renc, d0, dirs[q].data(), trial);
+        const double ts = placementScore(trial, c, near);
+        if (ts < score) {
+          score = ts;
+          pieces.swap(trial);
+        }
       }
     }
     if (score > overlapMax_) {
@@ -315,17 +538,18 @@ void FixBreakageGhadiri::pre_exchange() {
       nBlocked_ += 1.0;
       if (fp_)
         fprintf(fp_,
-                BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g 0 %.12g "
-                              "%.12g 0 0 0 0 %d %.12g %d\n",
+                BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g dropped "
+                              "%.12g %.12g 0 0 0 0 %d %.12g %d 1\n",
                 update->ntimestep, time, e.onsetStep, c[0], c[1], c[2], e.vs,
                 d0, d0, e.partner, score, e.tag);
       continue;
     }
-    protrusion = std::max(score, 0.0);
-    maxProtrusion_ = std::max(maxProtrusion_, protrusion);
+    const double overlap = std::max(score, 0.0);
+    maxProtrusion_ = std::max(maxProtrusion_, overlap);
     for (const L::Piece &pc : pieces) {
-      Body b = {
-          {c[0] + pc.x[0], c[1] + pc.x[1], c[2] + pc.x[2]}, 0.5 * pc.d, -1};
+      Body b = {{c[0] + pc.x[0], c[1] + pc.x[1], c[2] + pc.x[2]},
+                0.5 * scale * pc.d,
+                -1};
       bodies_.push_back(b);
     }
     double v[3], om[3];
@@ -335,6 +559,8 @@ void FixBreakageGhadiri::pre_exchange() {
     }
     double fines = rho * br.vFines;
     double massOthers = 0.0;
+    const bool grows = scale < 1.0;
+    double dMotherAfter = 0.0;
 
     if (pieces.empty()) {
       // everything is below the cut: the mother leaves as fines
@@ -349,6 +575,8 @@ void FixBreakageGhadiri::pre_exchange() {
         double xp[3];
         for (int k = 0; k < 3; ++k)
           xp[k] = c[k] + pieces[p].x[k];
+        if (planeAxis_ >= 0)
+          xp[planeAxis_] = planeZ0_;
         const double mp = rho * L::sphereVolume(pieces[p].d);
         atom->avec->create_atom(atom->type[i], xp);
         const int m = atom->nlocal - 1;
@@ -357,13 +585,14 @@ void FixBreakageGhadiri::pre_exchange() {
           atom->v[m][k] = v[k];
           atom->omega[m][k] = om[k];
         }
-        atom->radius[m] = 0.5 * pieces[p].d;
+        atom->radius[m] = 0.5 * scale * pieces[p].d;
         atom->rmass[m] = mp;
         if (atom->density)
           atom->density[m] = rho;
         for (int f = 0; f < modify->nfix; ++f)
           if (modify->fix[f]->create_attribute)
             modify->fix[f]->set_arrays(m);
+        rTrue_[m] = grows ? 0.5 * pieces[p].d : 0.0;
         npart_[m] = npart_[i];
         for (int q = 0; q < npart_[i]; ++q)
           part_[m][q] = part_[i][q];
@@ -372,10 +601,15 @@ void FixBreakageGhadiri::pre_exchange() {
         ++created;
       }
       const double mMother = m0 - massOthers - fines;
+      const double rMother = 0.5 * L::diameterOfVolume(mMother / rho);
       atom->rmass[i] = mMother;
-      atom->radius[i] = 0.5 * L::diameterOfVolume(mMother / rho);
+      atom->radius[i] = scale * rMother;
+      rTrue_[i] = grows ? rMother : 0.0;
+      dMotherAfter = 2.0 * rMother;
       for (int k = 0; k < 3; ++k)
         atom->x[i][k] = c[k] + pieces[0].x[k];
+      if (planeAxis_ >= 0)
+        atom->x[i][planeAxis_] = planeZ0_;
     }
     finesMass_ += fines;
     if (br.mode == L::CHIPPING)
@@ -386,14 +620,17 @@ void FixBreakageGhadiri::pre_exchange() {
 
     if (fp_) {
       fprintf(fp_,
-              BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g %d %.12g "
-                            "%.12g %.12g %d %.12g %.12g %d %.12g %d\n",
+              BIGINT_FORMAT " %.12g %.0f %.12g %.12g %.12g %.12g %s %.12g "
+                            "%.12g %.12g %d %.12g %.12g %d %.12g %d %.12g\n",
               update->ntimestep, time, e.onsetStep, c[0], c[1], c[2], e.vs,
-              int(br.mode), d0, pieces.empty() ? 0.0 : 2.0 * atom->radius[i],
-              br.dSmall, br.mode == L::CHIPPING ? br.nPieces : br.nPieces,
-              br.dRemainder, fines, e.partner, protrusion, e.tag);
+              br.mode == L::CHIPPING ? "chipping" : "fragmentation", d0,
+              dMotherAfter, br.dSmall, br.nPieces, br.dRemainder, fines,
+              e.partner, overlap, e.tag, scale);
     }
   }
+
+  // the outlet: owned atoms of the group inside its region leave, counted
+  removeAtOutlet(toDelete);
   if (fp_)
     fflush(fp_);
 
@@ -401,9 +638,16 @@ void FixBreakageGhadiri::pre_exchange() {
   // the mother's partners), not new impacts
   bigint nadd = created;
   std::sort(toDelete.begin(), toDelete.end());
+  toDelete.erase(std::unique(toDelete.begin(), toDelete.end()), toDelete.end());
   for (auto it = toDelete.rbegin(); it != toDelete.rend(); ++it) {
     const int i = *it;
-    // fix the inherit list if the last atom moves into slot i
+    // a deleted piece inherits nothing; fix the inherit list if the last
+    // atom moves into slot i
+    inherit.erase(std::remove_if(inherit.begin(), inherit.end(),
+                                 [i](const std::pair<int, int> &pr) {
+                                   return pr.first == i;
+                                 }),
+                  inherit.end());
     const int last = atom->nlocal - 1;
     for (auto &pr : inherit)
       if (pr.first == last)
@@ -481,16 +725,26 @@ void FixBreakageGhadiri::addPartner(int i, int p) {
 void FixBreakageGhadiri::grow_arrays(int nmax) {
   memory->grow(npart_, nmax, "breakage/ghadiri:npart");
   memory->grow(part_, nmax, kMaxPartners, "breakage/ghadiri:part");
+  memory->grow(rTrue_, nmax, "breakage/ghadiri:rTrue");
+}
+
+double FixBreakageGhadiri::memory_usage() {
+  return static_cast<double>(atom->nmax) *
+         (sizeof(int) * (1 + kMaxPartners) + sizeof(double));
 }
 
 void FixBreakageGhadiri::copy_arrays(int i, int j, int) {
   npart_[j] = npart_[i];
   for (int q = 0; q < npart_[i]; ++q)
     part_[j][q] = part_[i][q];
+  rTrue_[j] = rTrue_[i];
 }
 
-// atoms created by other fixes start without contacts
-void FixBreakageGhadiri::set_arrays(int i) { npart_[i] = 0; }
+// atoms created by other fixes start without contacts, at their size
+void FixBreakageGhadiri::set_arrays(int i) {
+  npart_[i] = 0;
+  rTrue_[i] = 0.0;
+}
 
 // After a restart the time is continued from the stored value, assuming the
 // timestep is not changed in between (LIGGGHTS restarts the clock at 0).
@@ -501,10 +755,56 @@ double FixBreakageGhadiri::simTime() const {
          (static_cast<double>(update->ntimestep) - restartStep_) * update->dt;
 }
 
+// 1-7 chips, fragmentations, pieces inserted, fines mass, deleted as all
+// fines, dropped, largest overlap at insertion; 8 particle mass of the
+// group, 9 outlet mass, 10 particles removed at the outlet, 11 reference
+// mass M0, 12 (particles + fines + outlet - M0) / M0, 13 largest overlap of
+// a growing piece, 14 pieces still growing, 15 atoms lost by LIGGGHTS
+// (atom count minus the atoms present; the fix keeps the count exact for
+// what it inserts and removes, so anything else is a loss, e.g. an atom
+// that left the box). LIGGGHTS 3.8's thermo counts every decrease of the
+// atom count between two outputs as lost, deletions included: scenes with
+// an outlet or fines-only deletions use thermo_modify lost ignore and
+// check this entry instead.
 double FixBreakageGhadiri::compute_vector(int n) {
-  const double v[7] = {nChip_,    nFrag_,    nInserted_,    finesMass_,
-                       nDeleted_, nBlocked_, maxProtrusion_};
-  return v[n];
+  if (n < 7) {
+    const double v[7] = {nChip_,    nFrag_,    nInserted_,    finesMass_,
+                         nDeleted_, nBlocked_, maxProtrusion_};
+    return v[n];
+  }
+  switch (n) {
+  case 7:
+    return particleMass();
+  case 8:
+    return outletMass_;
+  case 9:
+    return nOutlet_;
+  case 10:
+    return mass0_;
+  case 11:
+    return mass0_ > 0.0
+               ? (particleMass() + finesMass_ + outletMass_ - mass0_) / mass0_
+               : 0.0;
+  case 12: {
+    double m = maxGrowOverlap_, all = 0.0;
+    MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    return all;
+  }
+  case 13: {
+    double c = 0.0, all = 0.0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (rTrue_[i] > 0.0)
+        c += 1.0;
+    MPI_Allreduce(&c, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  }
+  case 14: {
+    bigint n = atom->nlocal, all = 0;
+    MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    return static_cast<double>(atom->natoms - all);
+  }
+  }
+  return 0.0;
 }
 
 // Global state: the counts and the contact-onset memory, so a restarted run
@@ -540,6 +840,20 @@ void FixBreakageGhadiri::write_restart(FILE *fp) {
     for (int k = 0; k < 3; ++k)
       buf.push_back(e.n[k]);
   }
+  buf.push_back(mass0_);
+  buf.push_back(outletMass_);
+  buf.push_back(nOutlet_);
+  buf.push_back(maxGrowOverlap_);
+  size_t ngrow = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (rTrue_[i] > 0.0)
+      ++ngrow;
+  buf.push_back(static_cast<double>(ngrow));
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (rTrue_[i] > 0.0) {
+      buf.push_back(atom->tag[i]);
+      buf.push_back(rTrue_[i]);
+    }
   if (comm->me == 0) {
     const int size = static_cast<int>(buf.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -584,6 +898,21 @@ void FixBreakageGhadiri::restart(char *raw) {
     for (int q = 0; q < 3; ++q)
       ev.n[q] = b[k++];
     impacts_[ev.tag] = ev;
+  }
+  mass0_ = b[k++];
+  mass0Set_ = true;
+  outletMass_ = b[k++];
+  nOutlet_ = b[k++];
+  maxGrowOverlap_ = b[k++];
+  const long ng = static_cast<long>(b[k++]);
+  for (int i = 0; i < atom->nlocal; ++i)
+    rTrue_[i] = 0.0;
+  for (long e = 0; e < ng; ++e) {
+    const int t = static_cast<int>(b[k++]);
+    const double r = b[k++];
+    const int i = atom->map(t);
+    if (i >= 0 && i < atom->nlocal)
+      rTrue_[i] = r;
   }
   restarted_ = true;
   // Events logged after the restart step by the run that wrote the restart

@@ -3,7 +3,8 @@
 
    fix breakage/ghadiri: Ghadiri impact attrition (SPEC section 6, eqs.
    13-14) at the onset of each particle-particle and particle-wall contact,
-   with exact mass bookkeeping, fines removal and an event log.
+   with exact mass bookkeeping (particles, fines, an outlet), fines removal,
+   an event log, a planar layout for pseudo-2D slabs and a start time.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -43,6 +44,13 @@ public:
   void copy_arrays(int, int, int);
   void set_arrays(int);
   void restart(char *);
+  double memory_usage();
+
+  // Mass that left the simulation elsewhere (an outlet of another fix or
+  // of the coupling): added to the outlet counter of the mass balance.
+  void addOutletMass(double m, int count = 1);
+  // Global mass of the owned atoms of the group (all processors).
+  double particleMass() const;
 
 private:
   struct Event {
@@ -84,6 +92,28 @@ private:
   double restartTime_, restartStep_;
   double simTime() const;
   double nChip_, nFrag_, nInserted_, finesMass_, nDeleted_, maxProtrusion_;
+
+  // keyword 'plane': pieces centred in the plane x[planeAxis_] = planeZ0_
+  int planeAxis_; // -1: 3-D layout
+  double planeZ0_;
+  double start_; // keyword 'start': no impacts are recorded before it (s)
+  // keyword 'outlet': atoms of the group inside this region are removed
+  // and their mass counted
+  std::string outletId_;
+  class Region *outlet_;
+  double outletMass_, nOutlet_;
+  double mass0_; // the mass balance's reference: mass at the first setup
+  bool mass0Set_;
+  // Planar pieces are inserted shrunk (no overlap) and grow to their true
+  // radius rTrue_ (0: not growing) at growSpeed_, paused while their
+  // largest overlap / smaller diameter exceeds growMax_
+  double growSpeed_, growMax_;
+  double *rTrue_;
+  std::vector<double> ovAtom_; // largest overlap ratio of each owned atom
+  double maxGrowOverlap_, growSince_;
+  double trueDiameter(int i) const;
+  void grow();
+  int removeAtOutlet(std::vector<int> &toDelete);
 
   double overlapMax_; // bound on overlap / smaller diameter at insertion
   int waitMax_;       // steps an event may wait for room before it is dropped

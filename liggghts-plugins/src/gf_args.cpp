@@ -120,6 +120,17 @@ ArgParser &ArgParser::reals(const char *kw, double *dst, int n, bool unit) {
   return *this;
 }
 
+ArgParser &ArgParser::wordReal(const char *kw, int &word,
+                               std::initializer_list<const char *> words,
+                               double &dst, Range r) {
+  Entry &e = add(kw, WORDREAL);
+  e.dint = &word;
+  e.dreal = &dst;
+  e.range = r;
+  e.words.assign(words.begin(), words.end());
+  return *this;
+}
+
 ArgParser &ArgParser::required() {
   last().required = true;
   return *this;
@@ -178,6 +189,9 @@ std::string ArgParser::expects(const Entry &e) const {
     return "one of " + quotedList(e.words, ", ");
   case TEXT:
     return e.info.empty() ? "a word" : e.info;
+  case WORDREAL:
+    return "one of " + quotedList(e.words, ", ") + " and a real number" +
+           (e.info.empty() ? "" : " (" + e.info + ")");
   case REALS:
     s = (e.prefix.empty() ? "" : "'" + e.prefix + "' and ") +
         std::to_string(e.n) + " real numbers" + (e.unit ? ", not all 0" : "");
@@ -217,7 +231,7 @@ double ArgParser::number(const Entry &e, const char *text) const {
 int ArgParser::parseEntry(Entry &e, int narg, char **arg, int i) {
   const int avail = narg - i - 1;
   const char *v = avail > 0 ? arg[i + 1] : "";
-  if (avail > 0 && !e.words.empty() && e.kind != WORD) {
+  if (avail > 0 && !e.words.empty() && e.kind != WORD && e.kind != WORDREAL) {
     const int w = indexOf(e.words, v);
     if (w >= 0) {
       if (e.choice)
@@ -227,7 +241,8 @@ int ArgParser::parseEntry(Entry &e, int narg, char **arg, int i) {
       return 2;
     }
   }
-  const int nvals = (e.kind == REALS ? e.n : 1) + (e.prefix.empty() ? 0 : 1);
+  const int nvals = (e.kind == REALS ? e.n : (e.kind == WORDREAL ? 2 : 1)) +
+                    (e.prefix.empty() ? 0 : 1);
   if (avail < nvals)
     fail("keyword '" + e.kw + "' needs " + expects(e) + "; got " +
          std::to_string(avail) + " value(s)");
@@ -259,6 +274,15 @@ int ArgParser::parseEntry(Entry &e, int narg, char **arg, int i) {
   case TEXT:
     *e.dtext = v;
     break;
+  case WORDREAL: {
+    const int w = indexOf(e.words, v);
+    if (w < 0)
+      fail("keyword '" + e.kw + "' got '" + v + "'; allowed values are " +
+           quotedList(e.words, ", ") + ", followed by a real number");
+    *e.dint = w;
+    *e.dreal = number(e, arg[i + 2]);
+    break;
+  }
   case REALS: {
     int k0 = i + 1;
     if (!e.prefix.empty()) {

@@ -43,6 +43,11 @@ public:
   ArgParser &text(const char *kw, std::string &dst);
   // n real numbers; unit: normalised, so a zero vector is refused
   ArgParser &reals(const char *kw, double *dst, int n, bool unit = false);
+  // a word of a set, then a real number ('plane z 0.0014'): word gets the
+  // index of the word in words, dst the number (range r)
+  ArgParser &wordReal(const char *kw, int &word,
+                      std::initializer_list<const char *> words, double &dst,
+                      Range r = Range::any());
 
   // Modifiers of the last declaration.
   ArgParser &required();
@@ -71,7 +76,7 @@ public:
   [[noreturn]] void fail(const std::string &what) const;
 
 private:
-  enum Kind { REAL, INT, YESNO, WORD, TEXT, REALS };
+  enum Kind { REAL, INT, YESNO, WORD, TEXT, REALS, WORDREAL };
   struct Entry {
     std::string kw;
     Kind kind;

@@ -150,6 +150,93 @@ inline double layoutPieces(const BreakResult &r, double d0, const double n[3],
   return orientLayout(local, renc, d0, n, pieces);
 }
 
+// Planar layout for pseudo-2D slab scenes (fix breakage/ghadiri keyword
+// 'plane'): every piece centre lies in the plane through the mother's centre
+// normal to axis (0 x, 1 y, 2 z), and the whole layout fits in the disk of
+// radius rc (the mother's section in that plane) around it. The pieces, of
+// their true diameters, are packed without touching each other: chip beside
+// the shrunk mother on the in-plane direction u (unit, normal to the axis;
+// the chip on +u); fragments on a hexagonal lattice of pitch d_s (1 + kGap),
+// the count nearest sites of the best of three lattice offsets. Their
+// enclosing circle, radius E, is centred on the mother; when E > rc the
+// layout (positions and diameters) is scaled by s = rc / E, so no piece
+// reaches outside the mother's sphere and none touches another. Returns s
+// (<= 1); pieces[k].d is the true diameter, the inserted one is s d.
+inline double planarLayout(const BreakResult &r, double rc, int axis,
+                           const double u[3], std::vector<Piece> &pieces) {
+  pieces.clear();
+  double w[3] = {0.0, 0.0, 0.0};
+  {
+    const double a[3] = {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0,
+                         axis == 2 ? 1.0 : 0.0};
+    w[0] = a[1] * u[2] - a[2] * u[1];
+    w[1] = a[2] * u[0] - a[0] * u[2];
+    w[2] = a[0] * u[1] - a[1] * u[0];
+  }
+  // local 2-D sites (along u, along w) and diameters
+  std::vector<std::array<double, 3>> loc;
+  double enc = 0.0;
+  if (r.mode == CHIPPING) {
+    const double r1 = 0.5 * r.dMother;
+    if (r.nPieces == 1) {
+      const double r2 = 0.5 * r.dSmall;
+      const double gap = kGap * r.dSmall;
+      loc.push_back({-(r2 + 0.5 * gap), 0.0, r.dMother});
+      loc.push_back({r1 + 0.5 * gap, 0.0, r.dSmall});
+      enc = r1 + r2 + 0.5 * gap;
+    } else {
+      loc.push_back({0.0, 0.0, r.dMother});
+      enc = r1;
+    }
+  } else if (r.mode == FRAGMENTATION) {
+    const int count = r.nPieces + (r.dRemainder > 0.0 ? 1 : 0);
+    if (count == 0)
+      return 1.0;
+    const double pitch = r.dSmall * (1.0 + kGap);
+    const double h = 0.5 * std::sqrt(3.0);
+    const int K = static_cast<int>(std::ceil(std::sqrt(double(count)))) + 2;
+    // a site, the centroid of a triangle, the middle of an edge
+    const double offsets[3][2] = {{0.0, 0.0}, {0.5, h / 3.0}, {0.5, 0.0}};
+    double best = 1e300;
+    for (const auto &o : offsets) {
+      std::vector<std::array<double, 3>> sites;
+      for (int a = -K; a <= K; ++a)
+        for (int b = -K; b <= K; ++b) {
+          const double x = (a + 0.5 * b - o[0]) * pitch;
+          const double y = (b * h - o[1]) * pitch;
+          sites.push_back({x, y, std::sqrt(x * x + y * y)});
+        }
+      std::stable_sort(
+          sites.begin(), sites.end(),
+          [](const std::array<double, 3> &p, const std::array<double, 3> &q) {
+            return p[2] < q[2];
+          });
+      sites.resize(count);
+      const double e = sites.back()[2] + 0.5 * r.dSmall;
+      if (e < best) {
+        best = e;
+        loc.clear();
+        for (int k = 0; k < count; ++k)
+          loc.push_back({sites[k][0], sites[k][1],
+                         k < r.nPieces ? r.dSmall : r.dRemainder});
+      }
+    }
+    enc = best;
+  } else {
+    return 1.0;
+  }
+  const double s = enc > rc ? rc / enc : 1.0;
+  for (const auto &q : loc) {
+    Piece p;
+    for (int k = 0; k < 3; ++k)
+      p.x[k] = s * (q[0] * u[k] + q[1] * w[k]);
+    p.x[axis] = 0.0; // exactly in the plane
+    p.d = q[2];
+    pieces.push_back(p);
+  }
+  return s;
+}
+
 } // namespace law
 } // namespace gfPlugins
 

@@ -14,6 +14,7 @@ gtest_discover_tests(pluginRegistryTests PROPERTIES LABELS unit)
 set(GF_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 foreach(check elec_modes elec_lambda0 elec_incline roll_plane roll_mesh roll_bend roll_match
         roll_heap roll_laws roll_clamp break_single break_mesh break_mass break_overlap break_restart
+        break_slab break_slab_mesh break_start break_serial
         bad_input)
   add_test(NAME plugin_${check}
     COMMAND /usr/bin/python3 ${GF_SCENES}/check_scene.py ${check}

@@ -265,3 +265,44 @@ TEST(Placement, NoMutualOverlapAndBoundHolds) {
     }
   }
 }
+
+// Planar layout (fix breakage/ghadiri keyword 'plane'): at the inserted
+// scale every piece is in the plane, inside the disk of radius rc and
+// touches no other piece; the true diameters carry the whole volume.
+TEST(Placement, PlanarInPlaneInsideAndApart) {
+  L::GhadiriParams p;
+  const double R = 0.5 * kD0;
+  for (int axis = 0; axis < 3; ++axis) {
+    double u[3] = {0.0, 0.0, 0.0};
+    u[(axis + 1) % 3] = 0.6;
+    u[(axis + 2) % 3] = -0.8;
+    for (double rc : {R, 0.6 * R}) {
+      for (double v : {5.0, 8.0, 12.0, 13.0, 14.0, 15.0, 20.0, 30.0}) {
+        const L::BreakResult r = L::ghadiriBreak(p, kRho, v, kD0);
+        std::vector<L::Piece> pcs;
+        const double s = L::planarLayout(r, rc, axis, u, pcs);
+        ASSERT_FALSE(pcs.empty());
+        EXPECT_GT(s, 0.0);
+        EXPECT_LE(s, 1.0);
+        double vol = 0.0;
+        for (size_t a = 0; a < pcs.size(); ++a) {
+          EXPECT_EQ(pcs[a].x[axis], 0.0);
+          const double dc =
+              std::sqrt(pcs[a].x[0] * pcs[a].x[0] + pcs[a].x[1] * pcs[a].x[1] +
+                        pcs[a].x[2] * pcs[a].x[2]);
+          EXPECT_LE(dc + 0.5 * s * pcs[a].d, rc * (1 + 1e-12)) << "v " << v;
+          vol += L::sphereVolume(pcs[a].d);
+          for (size_t b = a + 1; b < pcs.size(); ++b) {
+            double d2 = 0.0;
+            for (int k = 0; k < 3; ++k)
+              d2 += std::pow(pcs[a].x[k] - pcs[b].x[k], 2);
+            EXPECT_GT(std::sqrt(d2), 0.5 * s * (pcs[a].d + pcs[b].d))
+                << "v = " << v;
+          }
+        }
+        EXPECT_NEAR(vol + r.vFines, L::sphereVolume(kD0),
+                    1e-12 * L::sphereVolume(kD0));
+      }
+    }
+  }
+}

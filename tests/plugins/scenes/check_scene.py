@@ -89,7 +89,12 @@ def read_dump(path):
     return frames
 
 
+MECH = {'dropped': 0, 'chipping': 1, 'fragmentation': 2}
+
+
 def events(path):
+    """Rows of a breakage/ghadiri event log; mech 1 chipping, 2
+    fragmentation, 0 dropped."""
     out = []
     with open(path) as f:
         for l in f:
@@ -99,11 +104,12 @@ def events(path):
             out.append(dict(step=int(t[0]), time=float(t[1]),
                             onset=int(float(t[2])),
                             x=[float(v) for v in t[3:6]], vs=float(t[6]),
-                            mech=int(t[7]), d0=float(t[8]),
+                            mech=MECH[t[7]], d0=float(t[8]),
                             dm=float(t[9]), ds=float(t[10]),
                             npieces=int(t[11]), drem=float(t[12]),
                             fines=float(t[13]), partner=int(t[14]),
-                            protrusion=float(t[15]), tag=int(t[16]), raw=t))
+                            protrusion=float(t[15]), tag=int(t[16]),
+                            scale=float(t[17]), raw=t))
     return out
 
 
@@ -849,9 +855,24 @@ def c_break_overlap():
 
 
 def c_break_restart():
-    t0, d0 = must_run('break_restart.in', 'restart_full', phase=0)
-    t1, d1 = must_run('break_restart.in', 'restart_split', phase=1)
-    t2, d1 = must_run('break_restart.in', 'restart_split', phase=2)
+    for plane in (0, 1):
+        break_restart(plane)
+
+
+def break_restart(plane):
+    """plane 1: planar layout, pieces still growing at the restart."""
+    sfx = '_plane' if plane else ''
+    t0, d0 = must_run('break_restart.in', 'restart_full' + sfx, phase=0,
+                      plane=plane)
+    t1, d1 = must_run('break_restart.in', 'restart_split' + sfx, phase=1,
+                      plane=plane)
+    t2, d1 = must_run('break_restart.in', 'restart_split' + sfx, phase=2,
+                      plane=plane)
+    if plane:
+        hdr, rows = thermo(t1)[0]
+        growing = dict(zip(hdr, rows[-1]))['brk[14]']
+        check(growing > 0, 'restart, planar: %d pieces growing when the '
+              'restart file is written' % growing)
     e0 = events(os.path.join(d0, 'events.txt'))
     e1 = events(os.path.join(d1, 'events.txt'))
     same = len(e0) == len(e1) and len(e0) == 3
@@ -863,7 +884,7 @@ def c_break_restart():
             for k in ('time', 'vs', 'd0', 'dm', 'ds', 'drem'):
                 worst = max(worst, abs(a[k] - b[k]) / max(abs(a[k]), 1e-30))
     check(same and worst < 1e-9,
-          'restart: event log of the split run equals the continuous run '
+          'restart' + sfx + ': event log of the split run equals the continuous run '
           '(%d vs %d events, max rel. diff %.1e; the events the first '
           'part logged after its restart point were dropped)' %
           (len(e0), len(e1), worst))
@@ -872,7 +893,7 @@ def c_break_restart():
     check(all(l0[k] == l2[k] for k in ('Atoms', 'brk[1]', 'brk[2]',
                                         'brk[3]')) and
           abs(l0['mtot'] - l2['mtot']) <= 1e-14 * l0['mtot'],
-          'restart: final counts equal (%d atoms, %d chips, %d frags, %d '
+          'restart' + sfx + ': final counts equal (%d atoms, %d chips, %d frags, %d '
           'pieces) and mass equal' % (l2['Atoms'], l2['brk[1]'],
                                       l2['brk[2]'], l2['brk[3]']))
     s0 = sorted(a['radius'] for a in read_dump(
@@ -883,7 +904,200 @@ def c_break_restart():
             d1, 'final.dump')))])
     check(len(s0) == len(s1) and all(abs(a - b) <= 1e-12 * a
                                      for a, b in zip(s0, s1)),
-          'restart: final size lists equal (%d particles)' % len(s1))
+          'restart' + sfx + ': final size lists equal (%d particles)' %
+          len(s1))
+
+
+# ------------------------------------------------------- breakage in a slab
+SLAB_Z0 = 1.4e-3
+
+
+def rows_of(text):
+    hdr, rows = thermo(text)[-1]
+    return [dict(zip(hdr, r)) for r in rows]
+
+
+def c_break_slab():
+    """The pseudo-2D slab of the conveying pipes (z one diameter thick,
+    particles held in the mid-plane): 100 particles, wall impacts at
+    10-16 m/s and particle impacts of the rebounding pieces on a second
+    row; pieces leave through an outlet region. No atom lost, every piece
+    in the mid-plane, insertion overlap within overlap_max, the mass of
+    particles + fines + outlet equal to the initial mass to 1e-12 on every
+    thermo row, one log row per event, kinetic energy never above the
+    initial."""
+    text, d = must_run('break_slab.in', 'slab')
+    rows = rows_of(text)
+    ev = events(os.path.join(d, 'events.txt'))
+    last = rows[-1]
+    m0 = rows[0]['mtot']
+    chips, frags = int(last['brk[1]']), int(last['brk[2]'])
+    lost = max(abs(r['brk[15]']) for r in rows)
+    check(lost == 0 and last['Atoms'] > 0 and frags >= 50 and chips >= 50,
+          'slab: %d chipping + %d fragmentation events, %d pieces inserted, '
+          '%d particles at the end, no atom lost (largest atom-count '
+          'deficit %d over %d thermo rows)' %
+          (chips, frags, last['brk[3]'], last['Atoms'], lost, len(rows)))
+    frames = read_dump(os.path.join(d, 'slab.dump'))
+    zdev = max(abs(a['z'] - SLAB_Z0) for f in frames.values() for a in f)
+    vz = max(abs(a['vz']) for f in frames.values() for a in f)
+    n = sum(len(f) for f in frames.values())
+    check(zdev < 1e-12 and vz == 0.0,
+          'slab: every particle in the mid-plane, max |z - z0| = %.1e m '
+          '(< 1e-12), max |vz| = %.1e (%d particle records in %d frames)' %
+          (zdev, vz, n, len(frames)))
+    ovl = max((e['protrusion'] for e in ev if e['mech'] > 0), default=0.0)
+    check(last['brk[7]'] <= 0.01 and ovl <= 0.01 and last['brk[6]'] == 0,
+          'slab: largest overlap at insertion / smaller diameter %.4f '
+          '(logged %.4f; bound overlap_max 0.01), %d events dropped' %
+          (last['brk[7]'], ovl, last['brk[6]']))
+    scales = [e['scale'] for e in ev if e['mech'] > 0]
+    check(last['brk[13]'] < 0.5,
+          'slab: largest overlap of a growing piece / smaller diameter '
+          '%.3f (growth pauses above grow_max 0.05; the rest is impacts on '
+          'pieces at up to 25 m/s with k = 5e3 N/m); pieces inserted at '
+          '%.3f-%.3f of their size, %d still growing at the end' %
+          (last['brk[13]'], min(scales), max(scales), last['brk[14]']))
+    worst_fix = max(abs(r['brk[12]']) for r in rows)
+    worst = max(abs(r['mtot'] + r['brk[4]'] + r['brk[9]'] - m0) / m0
+                for r in rows)
+    check(worst <= 1e-12 and worst_fix <= 1e-12 and last['brk[9]'] > 0 and
+          last['brk[10]'] > 0 and last['brk[4]'] > 0 and
+          last['brk[11]'] == m0,
+          'slab: mass balance on all %d thermo rows: max |M_particles + '
+          'fines + outlet - M0| / M0 = %.1e (fix\'s own %.1e; <= 1e-12); '
+          'M0 %.6e kg, fines %.4e kg, outlet %.4e kg (%d particles), %d '
+          'deleted as all fines' % (len(rows), worst, worst_fix, m0,
+                                    last['brk[4]'], last['brk[9]'],
+                                    last['brk[10]'], last['brk[5]']))
+    nlog = sum(1 for e in ev)
+    fines = sum(e['fines'] for e in ev)
+    check(nlog == chips + frags + int(last['brk[6]']) and
+          abs(fines - last['brk[4]']) <= 1e-12 * m0,
+          'slab: %d log rows = %d events; logged fines %.6e kg = counter '
+          '%.6e kg' % (nlog, chips + frags + int(last['brk[6]']), fines,
+                       last['brk[4]']))
+    first = min(e['step'] for e in ev)
+    ek0 = rows[0]['ek']
+    ekmax = max(r['ek'] for r in rows if r['Step'] >= first)
+    check(ekmax <= ek0,
+          'slab: kinetic energy (translation + rotation) after the first '
+          'event at most %.6e J, never above the initial %.6e J' %
+          (ekmax, ek0))
+
+
+def slab_single(v, mesh):
+    text, d = must_run('break_slab_single.in', 'slab_single_%g_%d' %
+                       (v, mesh), v=v, mesh=mesh)
+    rows = rows_of(text)
+    ev = events(os.path.join(d, 'events.txt'))
+    frames = read_dump(os.path.join(d, 'single.dump'))
+    return rows, ev, frames[max(frames)]
+
+
+def c_break_slab_mesh():
+    """A particle in a slab (mid-plane y = 0) hits the floor at 14 m/s
+    (fragmentation) and 8 m/s (chipping): on a primitive wall and on an STL
+    wall (two triangles, shared edge under the particle) the same event,
+    the same pieces in the same places; pieces in the plane, grown to their
+    true size; kinetic energy after the event at most the mother's before
+    plus 0.5 m0 (10 grow_speed)^2."""
+    gs = 0.1
+    for v in (14, 8):
+        res = {}
+        for mesh in (0, 1):
+            res[mesh] = slab_single(v, mesh)
+        (rp, ep, fp), (rm, em, fm) = res[0], res[1]
+        label = 'slab impact at %g m/s' % v
+        ok = len(ep) == 1 and len(em) == 1
+        check(ok, '%s: one event on each wall (primitive %d, mesh %d)' %
+              (label, len(ep), len(em)))
+        if not ok:
+            continue
+        a, b = ep[0], em[0]
+        same = a['step'] == b['step'] and a['mech'] == b['mech'] and \
+            a['npieces'] == b['npieces']
+        worst = max(abs(a[k] - b[k]) / max(abs(a[k]), 1e-30)
+                    for k in ('vs', 'dm', 'ds', 'drem', 'scale'))
+        check(same and worst < 1e-9 and a['partner'] < 0,
+              '%s: STL wall gives the primitive wall\'s event (step %d, %s, '
+              'v_s %.6f m/s, %d pieces of d_s %.4e m, scale %.4f; max rel. '
+              'diff %.1e)' % (label, a['step'], 'chipping' if a['mech'] == 1
+                              else 'fragmentation', a['vs'], a['npieces'],
+                              a['ds'], a['scale'], worst))
+        pa = sorted((r['x'], r['y'], r['z'], r['radius']) for r in fp)
+        pb = sorted((r['x'], r['y'], r['z'], r['radius']) for r in fm)
+        dx = max(max(abs(p - q) for p, q in zip(u, w))
+                 for u, w in zip(pa, pb)) if len(pa) == len(pb) else 1.0
+        check(len(pa) == len(pb) and dx < 1e-9,
+              '%s: final state equal on both walls (%d particles, max '
+              '|difference| %.1e m)' % (label, len(pa), dx))
+        ydev = max(abs(r['y']) for r in fp + fm)
+        check(ydev < 1e-12 and rp[-1]['brk[14]'] == 0 and
+              rp[-1]['brk[13]'] <= 0.05,
+              '%s: pieces in the plane (max |y| = %.1e m), all grown to '
+              'their true size by the end, largest overlap while growing '
+              '%.4f (grow_max 0.05)' % (label, ydev, rp[-1]['brk[13]']))
+        for mesh, rows in ((0, rp), (1, rm)):
+            step = a['step']
+            before = [r['ek'] for r in rows if r['Step'] < step][-1]
+            after = max(r['ek'] for r in rows if r['Step'] >= step)
+            m0 = rows[0]['mtot']
+            margin = 0.5 * m0 * (10 * gs) ** 2
+            check(after <= before + margin,
+                  '%s, %s wall: kinetic energy after the event at most '
+                  '%.6e J vs %.6e J before (+%.2e J, margin 0.5 m0 (10 '
+                  'grow_speed)^2 = %.2e J)' %
+                  (label, 'mesh' if mesh else 'primitive', after, before,
+                   after - before, margin))
+            mass = max(abs(r['mtot'] - m0) / m0 for r in rows)
+            check(mass < 1e-14, '%s, %s wall: mass conserved, max rel. '
+                  'error %.1e' % (label, 'mesh' if mesh else 'primitive',
+                                  mass))
+
+
+def c_break_start():
+    """start: the wall impacts before it make no event; afterwards the
+    later impacts break."""
+    ts = 6e-4
+    text, d = must_run('break_slab.in', 'slab_start', start=ts, nrun=8000)
+    ev = events(os.path.join(d, 'events.txt'))
+    rows = rows_of(text)
+    t0 = min(e['time'] for e in ev) if ev else -1
+    onset = min(e['onset'] for e in ev) * 2e-7 if ev else -1
+    n = int(rows[-1]['brk[1]'] + rows[-1]['brk[2]'])
+    check(len(ev) > 0 and t0 >= ts and onset >= ts and len(ev) == n,
+          'start %g s: %d events, none before it (first at %.6g s, earliest '
+          'impact onset %.6g s); log rows = count %d' %
+          (ts, len(ev), t0, onset, n))
+    text0, d0 = must_run('break_slab.in', 'slab_nostart', nrun=8000)
+    ev0 = events(os.path.join(d0, 'events.txt'))
+    early = sum(1 for e in ev0 if e['time'] < ts)
+    check(early > 0, 'start 0: %d events before %g s (the impacts the '
+          'start time suppresses)' % (early, ts))
+
+
+def c_break_serial():
+    """On 2 processors the fix refuses to run and says why."""
+    import shutil
+    mpirun = shutil.which('mpirun')
+    if not mpirun:
+        raise SystemExit('mpirun not found')
+    d = os.path.join(ARGS.work, 'np2')
+    os.makedirs(d, exist_ok=True)
+    cmd = [mpirun, '--allow-run-as-root', '--oversubscribe', '-np', '2',
+           ARGS.exe, '-in', os.path.join(ARGS.sdir, 'break_single.in'),
+           '-log', os.path.join(d, 'log.lammps'), '-var', 'sdir',
+           ARGS.sdir, '-var', 'out', d, '-var', 'v', '8']
+    p = subprocess.run(cmd, cwd=d, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True,
+                       errors='replace', timeout=300)
+    err = [l for l in p.stdout.splitlines() if l.startswith('ERROR')]
+    check(p.returncode != 0 and len(err) >= 1 and
+          'breakage/ghadiri is serial' in err[0] and
+          'processor' in err[0],
+          '2 processors: refused with the reason: %s' %
+          (err[0] if err else 'NO ERROR'))
 
 
 # ---------------------------------------------------------------- bad input
@@ -919,6 +1133,16 @@ BAD = [
     ('breakage/ghadiri', 'd_cut -1', "'d_cut'"),
     ('breakage/ghadiri', 'v_chip abc', "'v_chip'"),
     ('breakage/ghadiri', 'particles maybe', "'particles'"),
+    ('breakage/ghadiri', 'plane w 0.001', "'plane'"),
+    ('breakage/ghadiri', 'plane z', "'plane'"),
+    ('breakage/ghadiri', 'plane z abc', "'plane'"),
+    ('breakage/ghadiri', 'plane z 1.0', "'plane'"),
+    ('breakage/ghadiri', 'start -1', "'start'"),
+    ('breakage/ghadiri', 'outlet nosuchregion', "'outlet'"),
+    ('breakage/ghadiri', 'grow_speed 0', "'grow_speed'"),
+    ('breakage/ghadiri', 'grow_max -0.1', "'grow_max'"),
+    ('breakage/ghadiri', 'file a.txt log b.txt', "'log'"),
+    ('breakage/ghadiri', 'splay 1', "'splay'"),
 ]
 
 
