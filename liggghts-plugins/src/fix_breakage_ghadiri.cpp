@@ -201,6 +201,8 @@ double FixBreakageGhadiri::trueDiameter(int i) const {
 // hold every pair within r_i + r_j + skin at their build: growth since the
 // last build is kept below a quarter of the skin by forcing a rebuild.
 void FixBreakageGhadiri::grow() {
+  if (planeAxis_ < 0)
+    return; // only the planar layout inserts shrunk pieces
   if (neighbor->ago == 0)
     growSince_ = 0.0;
   const double dr = growSpeed_ * update->dt;
