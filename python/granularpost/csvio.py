@@ -81,7 +81,8 @@ UNITS = {
     "pAverageFrom": "s", "rampStart": "s", "rampTop": "m/s", "rampStep": "m/s",
     "rampInterval": "s", "d": "m", "rhoP": "kg/m3", "kn": "N/m", "rhoF": "kg/m3",
     "nuF": "m2/s", "inclination": "deg", "gravity": "m/s2", "wallLambda": "-",
-    "wallDref": "m", "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",
+    "wallDref": "m", "particleCharge": "C", "chargeCutoff": "m",
+    "pipeWidth": "m", "pipeLength": "m", "nCellsX": "-", "nCellsY": "-",
     "dtFluid": "s", "nDem": "-", "nProcs": "-", "damping": "N.s/m",
     "dropDdtVoidFraction": "-",
 }

@@ -194,21 +194,119 @@ def u_field(p):
             % (", rampStart schedule" if sched else "", vec(float(p["Ugas"])), inlet))
 
 
+def electrostatics_on(p):
+    """True when the run has a wall electrostatic force (wallLambda > 0) or
+    particle-particle Coulomb forces (particleCharge > 0)."""
+    return float(p.get("wallLambda", 0.0)) > 0 or float(p.get("particleCharge", 0.0)) > 0
+
+
+def charge_cutoff(p):
+    """The Coulomb cut-off (m): chargeCutoff, by default 4 d."""
+    return float(p.get("chargeCutoff", 4.0 * float(p["d"])))
+
+
+def dem_windows(p):
+    """(dtDem, nSettle, window, nWrite) in DEM steps, as in.liggghts computes
+    them: the budget window is the particle dump's interval (writeInterval /
+    10), the full-precision position dump every writeInterval."""
+    dt = float(p["dtFluid"]) / int(p["nDem"])
+    return (dt, int(round(float(p["settleTime"]) / dt)),
+            int(round(float(p["writeInterval"]) / dt / 10)),
+            int(round(float(p["writeInterval"]) / dt)))
+
+
+# The walls of DEM/in.liggghts, redefined with store_force (the per-particle
+# wall force, for the momentum budget); the same contact law and position.
+_WALL = ("fix             %s all wall/gran model hooke/stiffness tangential history primitive "
+         "type 2 yplane %s store_force yes absolute_damping on tangential_damping on\n")
+
+#: columns of DEM/post/budget_<step>.dat (a line every budget window of
+#: window DEM steps; 'avg' the mean over the window's steps s+1..s+N, 'now'
+#: the value at the window's last step): SI units
+BUDGET_COLUMNS = ("step", "mass",
+                  "Px", "Py",                      # now: sum m v
+                  "Ftot_x", "Ftot_y",              # now: sum of every force on the particles
+                  "Fwall_x", "Fwall_y",            # now: wall contact forces (store_force)
+                  "Fel_x", "Fel_y",                # now: wall electrostatic force (fix elec 1, 2)
+                  "Fcoul_x", "Fcoul_y",            # now: particle-particle Coulomb (fix elec 4, 5)
+                  "Fc_x", "Fc_y",                  # now: fluid coupling force (fix cfdCouple)
+                  "aFtot_x", "aFtot_y", "aFwall_x", "aFwall_y", "aFel_x", "aFel_y",
+                  "aFcoul_x", "aFcoul_y", "aFc_x", "aFc_y")
+
+
 def electrostatics(p):
-    """The wall/electrostatic fix line (SPEC eq. 12), or '' when Lambda is 0:
-    'constant' pulls every particle toward the bottom wall (inclined and
-    horizontal pipes), 'twowalls' toward the nearer wall (vertical)."""
-    lam = float(p.get("wallLambda", 0.0))
-    if lam <= 0:
+    """The DEM lines of wall electrostatics (SPEC eq. 12) and particle
+    Coulomb forces, or '' when both are off: 'constant' pulls every particle
+    toward the bottom wall (inclined and horizontal pipes), 'twowalls'
+    toward the nearer wall (vertical); particleCharge > 0 adds the
+    particles' Coulomb repulsion with the neighbour skin raised to the
+    cut-off. With either on, the run also writes what its check needs: a
+    momentum budget of the particles every budget window
+    (DEM/post/budget_<first step>.dat, BUDGET_COLUMNS) and their positions
+    and masses at full precision every writeInterval
+    (DEM/post/elec.<step>.txt)."""
+    if not electrostatics_on(p):
         return ""
+    lam = float(p.get("wallLambda", 0.0))
     mode = p.get("wallLambdaMode", "constant")
+    W = float(p["pipeWidth"])
     if mode == "constant":
         geo = "direction 0 -1 0"
     else:
-        dref = float(p.get("wallDref", float(p["pipeWidth"]) / 4))
-        geo = "axis y lo 0 hi %s dref %s" % (_fmt(float(p["pipeWidth"])), _fmt(dref))
-    return ("fix             elec all wall/electrostatic lambda %s mode %s %s g %s\n"
-            % (_fmt(lam), mode, geo, _fmt(float(p.get("gravity", G)))))
+        dref = float(p.get("wallDref", W / 4))
+        geo = "axis y lo 0 hi %s dref %s" % (_fmt(W), _fmt(dref))
+    q = float(p.get("particleCharge", 0.0))
+    out = ["# the walls again, with their force per particle stored (momentum budget)",
+           "unfix           wallL", "unfix           wallR"]
+    out += [(_WALL % ("wallL", "0.0")).rstrip(), (_WALL % ("wallR", _fmt(W))).rstrip()]
+    coul = ""
+    if q > 0:
+        rc = charge_cutoff(p)
+        # the Coulomb pairs come from the neighbour list: its skin covers the
+        # cut-off (granular cut-off d, list cut-off d + skin)
+        out.append("neighbor        %s bin" % _fmt(max(rc, float(p["d"]))))
+        coul = " coulomb yes charge %s cutoff %s" % (_fmt(q), _fmt(rc))
+    out.append("fix             elec all wall/electrostatic lambda %s mode %s %s g %s%s"
+               % (_fmt(lam), mode, geo, _fmt(float(p.get("gravity", G))), coul))
+    _, _, win, nwrite = dem_windows(p)
+    out += [
+        "# the coupling's fixes, as granularCoupling would create them after this",
+        "# input (it finds and uses these): their force enters the budget",
+        "fix             cfdForce all property/atom cfdForce vector yes no no 0 0 0",
+        "fix             cfdCell all property/atom cfdCell scalar yes no no -1",
+        "fix             cfdDrag all property/atom cfdDrag vector yes no no 0 0 0 0 0 0 0 0 0 0",
+        "fix             cfdHeld all property/atom cfdHeld vector yes no no 0 0 0 0 0 0 0",
+        "fix             cfdCouple all couple/granular property cfdForce drag cfdDrag held cfdHeld",
+        "# momentum budget of the particles (granularpost.pipecase.BUDGET_COLUMNS)",
+        "variable        bMx atom mass*vx",
+        "variable        bMy atom mass*vy",
+        "compute         bMom all reduce sum v_bMx v_bMy",
+        "compute         bTot all reduce sum fx fy",
+        "compute         bWall all reduce sum f_force_wallL[1] f_force_wallL[2] "
+        "f_force_wallR[1] f_force_wallR[2]",
+        "variable        bWx equal c_bWall[1]+c_bWall[3]",
+        "variable        bWy equal c_bWall[2]+c_bWall[4]",
+        "variable        bCx equal f_cfdCouple[1]",
+        "variable        bCy equal f_cfdCouple[2]",
+        "fix             bAvg all ave/time 1 %d %d c_bTot[1] c_bTot[2] v_bWx v_bWy f_elec[1] "
+        "f_elec[2] f_elec[4] f_elec[5] v_bCx v_bCy" % (win, win),
+    ]
+    names = ["bM equal mass(all)", "bPx equal c_bMom[1]", "bPy equal c_bMom[2]",
+             "bFx equal c_bTot[1]", "bFy equal c_bTot[2]", "bEx equal f_elec[1]",
+             "bEy equal f_elec[2]", "bQx equal f_elec[4]", "bQy equal f_elec[5]"]
+    out += ["variable        %s" % n for n in names]
+    out += ["variable        bA%d equal f_bAvg[%d]" % (k, k) for k in range(1, 11)]
+    now = "${bM} ${bPx} ${bPy} ${bFx} ${bFy} ${bWx} ${bWy} ${bEx} ${bEy} ${bQx} ${bQy} ${bCx} ${bCy}"
+    avg = " ".join("${bA%d}" % k for k in range(1, 11))
+    out += [
+        "variable        bStart equal step",
+        "variable        bStep equal step",
+        "fix             bPrint all print %d \"${bStep} %s %s\" file DEM/post/budget_${bStart}.dat "
+        "screen no" % (win, now, avg),
+        "dump            elec all custom %d DEM/post/elec.*.txt id x y vx vy radius mass" % nwrite,
+        "dump_modify     elec sort id format \"%d %.17g %.17g %.17g %.17g %.17g %.17g\"",
+    ]
+    return "\n".join(out) + "\n"
 
 
 def prepare(case, values=None, schema=None):

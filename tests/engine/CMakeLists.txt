@@ -83,6 +83,19 @@ set_tests_properties(tutorial_honestRuns PROPERTIES LABELS tutorial TIMEOUT 900
 gf_case_test(tutorial_inclinedPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/inclinedPipe
              settleTime=0.05 endTime=0.2 writeInterval=0.1)
+# scenes C and D (issue 20): the wall-electrostatic tutorials on 0.2 s of
+# gas, their Allrun's checks (every particle kept, the group's
+# electrostatic force = Lambda M g or the twowalls law over the dumped
+# positions to 1e-10, the particles' momentum budget with that force to
+# 1e-10, Q* within the continuity bound), then each check made to fail
+foreach(scene electrostaticInclined electrostaticVertical)
+  add_test(NAME tutorial_${scene}_short
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/electrostaticShort.sh
+                   ${GF_TUT}/pneumaticConveying/${scene} ${GF_WORK}/tutorial_${scene}_short
+                   settleTime=0.05 endTime=0.2 writeInterval=0.1)
+  set_tests_properties(tutorial_${scene}_short PROPERTIES LABELS tutorial TIMEOUT 900
+                       ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+endforeach()
 # outsideMesh remove: beads leaving through an open top are deleted and
 # listed in removed.dat (serial in segments, resumed, and on two ranks);
 # the default, stop, stops with the id

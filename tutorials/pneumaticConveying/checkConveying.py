@@ -7,14 +7,23 @@ the particles' volume: sum of (1 - eps) V over the cells of the latest
 written time equals the summed volume of the last dump's spheres to 1e-6
 (the fields are written with 10 digits). Where cells sit at the
 void-fraction model's floor, which clips the solid by design, only "no
-more than the particles" is asserted. Prints the figures."""
+more than the particles" is asserted. With wall electrostatics or particle
+charges (wallLambda > 0 or particleCharge > 0) also the checks of
+granularpost.electrostatics.check_case: every particle kept in each
+full-precision position dump, the electrostatic force on the group equal
+to Lambda M g (constant mode) or to the twowalls law summed over the
+dumped positions, to 1e-10; the particles' momentum budget closed with
+that force counted, to 1e-10; Q* within the continuity bound. Prints the
+figures."""
 import glob
 import math
 import os
 import re
 import sys
 
+from granularpost import electrostatics
 from granularpost import foamio
+from granularpost import pipecase
 from granularpost import runrecord
 
 
@@ -92,7 +101,10 @@ def main(case):
     carried = va > 0 or float(par["inclination"]) <= 45
     if not carried:
         print("checkConveying: the solids are not carried up the vertical pipe")
-    return 0 if (len(rows) == n_expect and bad == 0 and carried and ok_cons) else 1
+    ok_elec = True
+    if pipecase.electrostatics_on(par):
+        ok_elec = electrostatics.check_case(case, log=print) == 0
+    return 0 if (len(rows) == n_expect and bad == 0 and carried and ok_cons and ok_elec) else 1
 
 
 if __name__ == "__main__":

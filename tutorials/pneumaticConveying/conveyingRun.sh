@@ -47,6 +47,9 @@ awk -v a="$dtF" -v b="$(gfParam nDem $P)" 'BEGIN{printf "%.10g\n", a/b}' >DEM/po
 # regime, and (with ParaView) snapshots and a contact sheet, in results/
 render=""; command -v pvbatch >/dev/null && [ "${GF_RENDER:-1}" = 1 ] && render="--render"
 "$GF_PYTHON" "$GF_ROOT/tutorials/tools/postprocess_case.py" . $render >log.postprocess 2>&1 || { echo "post-processing failed, see log.postprocess"; rc=1; }
+# wall electrostatics (scenes C, D): their measures in results/electrostatics.json
+"$GF_PYTHON" -m granularpost.electrostatics post --if-on . >>log.postprocess 2>&1 ||
+    { echo "electrostatics post-processing failed, see log.postprocess"; rc=1; }
 "$GF_PYTHON" -m granularpost.headline . || rc=1
 gfVerdict $rc "${PWD##*/}"
 exit $?
