@@ -266,8 +266,7 @@ def check_case(case, log=print):
                                                   worst["contacts"]))
     ok &= worst["budget"] < TOL and worst["verlet"] < TOL
     # Q* within the continuity bound
-    frames = caseio.load_frames(case, dt=float(open(os.path.join(case, "DEM", "post",
-                                                                   "dt")).read()))
+    frames = caseio.load_frames(case, dt=caseio.read_dt(case))
     geom = caseio.Geometry(caseio.case_parameters(case))
     if frames:
         geom.set_box(frames[0].box)

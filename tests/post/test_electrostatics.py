@@ -251,6 +251,60 @@ class TestLawsAndBudget(unittest.TestCase):
         self.assertEqual(list(w["step"]), [120.0, 130.0, 140.0])
 
 
+class TestCollect(_util.TmpDirCase):
+    """collectElectrostatics.py on a synthetic run directory: the flow map
+    from the sweep tables, the sensitivity and core-annular tables."""
+
+    def write_stage(self, stage, rows, extra):
+        import json
+        d = os.path.join(self.tmp, "runs", "elec" + stage)
+        cols = ["case", "status", "wallLambda", "Ugas", "Qstar", "Qstar_se"] + extra
+        os.makedirs(d)
+        with open(os.path.join(d, "sweep_results.csv"), "w") as fh:
+            fh.write(",".join(cols) + "\n")
+            for r, e in rows:
+                fh.write(",".join(str(r.get(c, "")) for c in cols) + "\n")
+                rd = os.path.join(d, r["case"], "results")
+                os.makedirs(rd)
+                with open(os.path.join(rd, "electrostatics.json"), "w") as jh:
+                    json.dump(e, jh)
+
+    def test_tables(self):
+        prof = {"xi": [0.25, 0.75], "phi": [0.3, 0.1], "vaxial_over_Ugas": [-0.1, 0.2]}
+        rows = []
+        for lam in (0, 1):
+            for u in (2, 4, 6):
+                q = 0.1 * (u - 3) if lam else 0.2
+                rows.append(({"case": "L%d_U%d" % (lam, u), "status": "done", "wallLambda": lam,
+                              "Ugas": u, "Qstar": q, "Qstar_se": 0.01},
+                             {"regime_c": {"regime": "moving dunes", "rule": "r",
+                                           "backflow_share": 0.1}, "t_steady_band": 2.0,
+                              "profile": prof, "force_scales": {"wall": 1e-4}}))
+        self.write_stage("C", rows, [])
+        self.write_stage("D", [({"case": "D%d" % lam, "status": "done", "wallLambda": lam,
+                                 "Ugas": 13, "Qstar": 0.5, "Qstar_se": 0.01},
+                                {"core_annular": {"ratio": 1 + lam, "se": 0.1, "phi_wall": 0.1,
+                                                  "phi_core": 0.05}, "profile": prof})
+                               for lam in (0, 5)], [])
+        out = os.path.join(self.tmp, "out")
+        r = subprocess.run([_util.PY, os.path.join(_util.ROOT, "tutorials", "pneumaticConveying",
+                                                   "collectElectrostatics.py"),
+                            os.path.join(self.tmp, "runs"), out], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True)
+        self.assertEqual(r.returncode, 0, r.stdout)
+        from granularpost import csvio
+        fm = csvio.read_rows(os.path.join(out, "flow_map.csv"), canonical=False)
+        self.assertEqual(fm[0]["status"], "forward everywhere")
+        self.assertAlmostEqual(float(fm[1]["u0"]), 3.0, places=12)
+        for name in ("flow_map.png", "qstar_vs_ugas.png", "C_points.csv", "core_annular.md",
+                     "core_annular.png", "D_points.csv", "profiles_C_U4.png",
+                     "profiles_D_U13.png"):
+            self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+        with open(os.path.join(out, "core_annular.md")) as fh:
+            self.assertIn("| D | 5 | 13 | 0.01 | 6 | 0.1 |", fh.read())
+        self.assertIn("stage Csens: no", r.stdout)
+
+
 def granular_dem():
     exe = os.path.join(_util.ROOT, "platforms", "bin", "granularDEM")
     return exe if os.access(exe, os.X_OK) else None

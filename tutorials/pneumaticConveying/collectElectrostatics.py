@@ -21,6 +21,10 @@ RUNDIR holds elecC, elecCrefine, elecCsens, elecCcharge, elecD, elecDdref
   solids fraction ratio with its SE against Lambda (13 and 16 m/s), and
   its dref sensitivity at Lambda 5.
 
+* profiles_<scene>_U<gas>.png: the time-averaged profiles across the
+  pipe of the solids fraction and of the axial solids velocity over the gas
+  velocity, one line per Lambda (scene C: stages C and Crefine; D: stage D).
+
 Missing stages are skipped with a line saying so.
 """
 import json
@@ -64,6 +68,34 @@ def cpu_of(r):
     return ""
 
 
+def plot_profiles(rows, scene, out):
+    """profiles_<scene>_U<gas>.png for each gas velocity of rows."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    by = {}
+    for r in rows:
+        pr = r.get("_e", {}).get("profile")
+        if pr:
+            by.setdefault(f(r.get("Ugas"), "%g"), []).append((float(r["wallLambda"]), pr))
+    for u, items in sorted(by.items(), key=lambda kv: float(kv[0])):
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        for lam, pr in sorted(items, key=lambda x: x[0]):
+            a1.plot(pr["xi"], pr["phi"], marker=".", label="Lambda %g" % lam)
+            a2.plot(pr["xi"], [float("nan") if v is None else v for v in pr["vaxial_over_Ugas"]],
+                    marker=".", label="Lambda %g" % lam)
+        a1.set_xlabel("y / W (0: bottom wall)" if scene == "C" else "y / W")
+        a1.set_ylabel("solids fraction")
+        a2.set_xlabel(a1.get_xlabel())
+        a2.set_ylabel("axial solids velocity / gas velocity")
+        a2.axhline(0, color="gray", lw=0.8)
+        a1.legend(fontsize=7)
+        fig.suptitle("scene %s, gas %s m/s: time-averaged profiles across the pipe" % (scene, u))
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "profiles_%s_U%s.png" % (scene, u)), dpi=110)
+        plt.close(fig)
+
+
 def main(argv):
     rundir, out = argv[0], argv[1]
     os.makedirs(out, exist_ok=True)
@@ -101,6 +133,7 @@ def main(argv):
             fh.write("\n".join(E.flow_map_lines(fm)) + "\n")
         E.plot_flow_map(fm, table, os.path.join(out, "flow_map.png"),
                         os.path.join(out, "qstar_vs_ugas.png"))
+        plot_profiles(c_rows, "C", out)
         log("collectElectrostatics: scene C: %d points, flow map of %d Lambda values"
             % (len(table), len(fm)))
     base = [r for r in c_rows if f(r.get("wallLambda")) == "1" and f(r.get("Ugas")) == "3"]
@@ -165,6 +198,7 @@ def main(argv):
         fig.tight_layout()
         fig.savefig(os.path.join(out, "core_annular.png"), dpi=120)
         plt.close(fig)
+        plot_profiles([r for r in d_rows if r["stage"] == "D"], "D", out)
         log("collectElectrostatics: scene D: %d points" % len(table))
     return 0
 

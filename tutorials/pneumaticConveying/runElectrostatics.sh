@@ -26,6 +26,10 @@
 # (default $GF_RUNS or ../../../runs) holds the cases, outside the
 # repository. 10 s of gas per point; the cost measured on short windows is
 # in results/electrostatics/README.md.
+# For tests only: GF_ELEC_RESULTS replaces the output directory
+# (results/electrostatics), GF_ELEC_EXTRA is appended to every sweep's
+# arguments (e.g. "--fixed endTime=0.02 --fixed settleTime=0.05" for a
+# pipeline check on short windows; a later --fixed wins).
 cd "${0%/*}" || exit 1
 here=$PWD
 export GF_ROOT="${GF_ROOT:-$(cd ../.. && pwd)}"
@@ -41,14 +45,15 @@ for s in $stages; do
         echo "runElectrostatics.sh: unknown stage '$s' (allowed: $all timestep)" >&2; exit 2 ;;
     esac
 done
-res=results/electrostatics
+res=${GF_ELEC_RESULTS:-$here/results/electrostatics}
 mkdir -p "$res" "$runs"
 tools="$GF_ROOT/tutorials/tools"
 sweep() {
     local stage=$1
     shift
+    # shellcheck disable=SC2086
     "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --post \
-        --collected "$here/$res/${stage}_sweep.csv" --run-dir "$runs/elec$stage" "$@"
+        --collected "$res/${stage}_sweep.csv" --run-dir "$runs/elec$stage" "$@" ${GF_ELEC_EXTRA:-}
 }
 # the settings, pinned so that changed defaults do not alter the study: the
 # trade study's coupling step 5e-5 s (10 DEM steps of 5e-6 s = t_c/22.6),
@@ -82,7 +87,8 @@ for s in $stages; do
             "$GF_PYTHON" "$tools/sweep.py" -j "$jobs" --run-dir "$runs/elecTimestep/dt${pair%:*}" \
                 --template "$here/electrostaticInclined" --fixed restitution=0.1 \
                 --set wallLambda=1 --set Ugas=3 --set dtFluid="${pair%:*}" \
-                --fixed nDem="${pair#*:}" --fixed endTime=1 --fixed writeInterval=0.05 --post
+                --fixed nDem="${pair#*:}" --fixed endTime=1 --fixed writeInterval=0.05 --post \
+                ${GF_ELEC_EXTRA:-}
         done ;;
     post)
         for d in "$runs"/elec*/; do
