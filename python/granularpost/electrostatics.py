@@ -495,13 +495,32 @@ def classify_c(frames, geom, qstar, qstar_se, rules=None):
 def pressure_profile(case, geom, t_start, rho):
     """Pressure along the pipe: mean over the writes from t_start and its
     fluctuation (standard deviation over those writes); the fieldAverage
-    rms over every fluid step where the case has it."""
+    mean and rms over every fluid step (from pAverageFrom) where the case
+    has them. The every-step figures are the ones to quote: single writes
+    can catch a pressure pulse (a short run at 3 m/s, Lambda 1 had one of
+    -50 kPa at one write, against a 41 Pa every-step mean at the inlet)."""
     pr = profiles.pressure_along_pipe(case, geom, rho=rho, tmin=t_start)
     sel = pr["times"] >= t_start - 1e-12
     P = pr["p"][sel] if sel.any() else pr["p"]
     return {"x": pr["x"], "p_mean": P.mean(axis=0),
             "p_std": P.std(axis=0, ddof=1) if len(P) > 1 else np.zeros(P.shape[1]),
-            "n_writes": int(len(P)), "p_step_rms": pr["p_step_rms"]}
+            "n_writes": int(len(P)), "p_step_mean": pr["p_step_mean"],
+            "p_step_rms": pr["p_step_rms"]}
+
+
+def coupled_cpu(case):
+    """CPU s of the coupled loop (all ranks) from the solver log's last
+    'Coupling timing' report (the latest segment's log: the coupling
+    carries the run's totals across restarts), or None."""
+    cpu = None
+    f = os.path.join(case, "log.voidFractionPimpleFoam")   # the latest segment's
+    if os.path.exists(f):
+        with open(f, errors="replace") as fh:
+            for line in fh:
+                m = re.search(r"Coupling timing .*cpu \(all ranks\) ([0-9.eE+-]+) s", line)
+                if m:
+                    cpu = float(m.group(1))
+    return cpu
 
 
 def post_case(case, outdir=None, log=print):
@@ -534,13 +553,18 @@ def post_case(case, outdir=None, log=print):
            "force_scales": force_scales(p),
            "wallLambda": float(p.get("wallLambda", 0.0)),
            "wallLambdaMode": p.get("wallLambdaMode", "constant"),
-           "Ugas": ugas, "inclination": float(p["inclination"])}
+           "Ugas": ugas, "inclination": float(p["inclination"]),
+           "coupled_cpu": coupled_cpu(case)}
     if c.geom.horizontal:
-        res["regime_c"] = classify_c(dev, c.geom, qm, qse)
+        # at most 200 frames, evenly spaced, for the cluster metrics (as the
+        # suite's regime step, which takes 100)
+        res["regime_c"] = classify_c(c.frames_after(float(ser["time"][i0]), max_frames=200),
+                                     c.geom, qm, qse)
     else:
         res["core_annular"] = core_annular(dev, c.geom)
     try:
-        res["pressure"] = pressure_profile(case, c.geom, t0 + float(ser["time"][i0]) - t0,
+        # the fluid's clock is the gas time (the DEM's minus settleTime)
+        res["pressure"] = pressure_profile(case, c.geom, float(ser["time"][i0]) - t0,
                                            float(p.get("rhoF", 1.205)))
     except (FileNotFoundError, ValueError) as e:
         res["pressure"] = {"error": str(e)}

@@ -11,7 +11,7 @@ RUNDIR holds elecC, elecCrefine, elecCsens, elecCcharge, elecD, elecDdref
 * C_points.csv: every scene C point: Lambda, gas velocity, steady Q and
   Q* with standard errors, scene C regime and the rule that gave it, the
   bottom band's backflow share, steady-state times (block rule and MSER),
-  CPU s of the point;
+  CPU s of the point's coupled loop (its solver log);
 * flow_map.csv / flow_map.md / flow_map.png: per Lambda the minimum gas
   velocity for net forward solids flow with its SE (or the range it lies
   beyond), qstar_vs_ugas.png: Q* against the gas velocity, one line per Lambda;
@@ -62,10 +62,10 @@ def f(v, fmt="%.4g"):
 
 
 def cpu_of(r):
-    for k in ("cpuTime", "cpu", "wallTime", "wall"):
-        if r.get(k) not in (None, ""):
-            return r[k]
-    return ""
+    """CPU s of the point's coupled loop (its solver log, via
+    electrostatics.json), else ''."""
+    v = r.get("_e", {}).get("coupled_cpu")
+    return "" if v is None else v
 
 
 def plot_profiles(rows, scene, out):
