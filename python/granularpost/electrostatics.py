@@ -152,23 +152,25 @@ def budget_windows(b, dt, n_window, g, skip_steps=()):
     step = b["step"]
     ok = np.diff(step) == n_window
     ia = np.nonzero(ok)[0]
-    ia = np.array([i for i in ia if int(step[i]) not in set(skip_steps)], int)
+    skip = set(int(x) for x in skip_steps)
+    ia = np.array([i for i in ia if int(step[i]) not in skip], int)
     ib = ia + 1
     M = b["mass"]
     gm = math.hypot(g[0], g[1])
     out = {"step": step[ib]}
     res = {}
     for k, gk in (("x", g[0]), ("y", g[1])):
-        def J(prefix_now, prefix_avg, names, grav=True):
-            now = sum(b["%s_%s" % (n, k)] for n in names) + (M * gk if grav else 0.0)
-            avg = sum(b["a%s_%s" % (n, k)] for n in names) + (M * gk if grav else 0.0)
+        def J(names):
+            # the impulse of the named forces plus gravity over each window
+            now = sum(b["%s_%s" % (n, k)] for n in names) + M * gk
+            avg = sum(b["a%s_%s" % (n, k)] for n in names) + M * gk
             return dt * (n_window * avg[ib] - 0.5 * now[ib] + 0.5 * now[ia])
         dP = b["P" + k][ib] - b["P" + k][ia]
         jt = dt * (n_window * b["aFtot_" + k][ib] - 0.5 * b["Ftot_" + k][ib]
                    + 0.5 * b["Ftot_" + k][ia])
         parts = ("Fwall", "Fel", "Fcoul", "Fc")
-        jp = J(None, None, parts)
-        jn = J(None, None, ("Fwall", "Fcoul", "Fc"))
+        jp = J(parts)
+        jn = J(("Fwall", "Fcoul", "Fc"))
         scale = dt * n_window * M[ib] * gm
         res["verlet_" + k] = np.abs(dP - jt) / scale
         res["budget_" + k] = np.abs(dP - jp) / scale
@@ -199,7 +201,8 @@ def check_case(case, log=print):
     ok = True
     b, seg_starts = read_budget(case)
     if b is None or len(b["step"]) < 3:
-        log("%s: no momentum budget lines (DEM/post/budget_*.dat)" % tag)
+        log("%s: no momentum budget lines (DEM/post/budget_*.dat; a run made before the "
+            "electrostatic checks existed: ./Allrun -fresh runs it again with them)" % tag)
         return 1
     gas = b["step"] > n_settle
     # every particle kept: the total mass and each position dump
