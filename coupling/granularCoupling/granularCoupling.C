@@ -779,6 +779,12 @@ void Foam::granular::granularCoupling::report() const
         << hwmSum << " MB (all " << Pstream::nProcs() << " ranks)" << endl;
     Info<< "Coupling: max relative mismatch fluid/particle drag force "
         << maxForceMismatch_ << endl;
+    if (Pstream::parRun())
+    {
+        // the 16 numbers a particle sent to the fluid and the 10 + index
+        // returned (returnRows below)
+        exchange_.reportTraffic(16 + 10 + 1);
+    }
     if (implicit_ && dragFollows_)
     {
         Info<< "Coupling: drag re-evaluated every DEM step, largest "

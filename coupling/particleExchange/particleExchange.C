@@ -130,6 +130,62 @@ bool Foam::granular::particleExchange::inOtherRank
 }
 
 
+template<class Type>
+void Foam::granular::particleExchange::countTraffic(const List<Type>& send) const
+{
+    if (!Pstream::parRun()) return;
+    ++traffic_.calls;
+    traffic_.sizeBytes += double(Pstream::nProcs() - 1)*sizeof(label);
+    forAll(send, proci)
+    {
+        if (proci == Pstream::myProcNo() || send[proci].empty()) continue;
+        ++traffic_.messages;
+        traffic_.payloadBytes +=
+            double(send[proci].size())*sizeof(typename Type::value_type);
+    }
+}
+
+
+void Foam::granular::particleExchange::reportTraffic
+(
+    const label rowWidth
+) const
+{
+    const label nGlobal = returnReduce(traffic_.lastLocal, sumOp<label>());
+    const scalar steps = max(traffic_.steps, label(1));
+    const label nProcs = Pstream::nProcs();
+    const scalar v[5] =
+    {
+        traffic_.messages/steps, traffic_.payloadBytes/steps,
+        traffic_.sizeBytes/steps, traffic_.localParticles/steps,
+        traffic_.hereParticles/steps
+    };
+    const char* names[5] =
+    {
+        "messages", "payload bytes", "size all-to-all bytes",
+        "DEM particles", "parcels received"
+    };
+    Info<< "Coupling: exchange traffic per coupling step and rank over "
+        << traffic_.steps << " steps on " << nProcs << " ranks (largest, mean, "
+        << "smallest):" << nl;
+    for (label k = 0; k < 5; ++k)
+    {
+        scalar mx = v[k], mn = v[k], sm = v[k];
+        reduce(mx, maxOp<scalar>());
+        reduce(mn, minOp<scalar>());
+        reduce(sm, sumOp<scalar>());
+        Info<< "    " << names[k] << ": " << mx << " " << sm/nProcs << " " << mn
+            << nl;
+    }
+    // couple/cfd: every property a global array of N rows on every rank,
+    // summed by an allreduce (each rank sends and receives O(N))
+    Info<< "    an array of the " << nGlobal << " particles on every rank ("
+        << rowWidth << " numbers a particle, LIGGGHTS couple/cfd's pattern) "
+        << "would be " << double(nGlobal)*rowWidth*sizeof(scalar)
+        << " bytes a rank and step" << endl;
+}
+
+
 void Foam::granular::particleExchange::distribute
 (
     const granularParcels& local,
@@ -204,6 +260,10 @@ void Foam::granular::particleExchange::distribute
             }
         }
     }
+    ++traffic_.steps;
+    traffic_.localParticles += local.size();
+    traffic_.lastLocal = local.size();
+    countTraffic(sendBuf);
     Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
     DynamicList<label> tagD, procD, idxD, hintD;
@@ -259,6 +319,8 @@ void Foam::granular::particleExchange::distribute
         }
         forAll(ownedIdx, proci) ownedSend[proci].transfer(ownedIdx[proci]);
     }
+    traffic_.hereParticles += here.size();
+    countTraffic(ownedSend);
     Pstream::exchange<labelList, label>(ownedSend, ownedRecv);
 
     owner_.setSize(local.size());
@@ -318,6 +380,7 @@ void Foam::granular::particleExchange::distribute
         labelList packed(2*dupIdx.size());
         forAll(dupIdx, j) { packed[2*j] = dupIdx[j]; packed[2*j+1] = dupOwner[j]; }
         List<labelList> dupSend(nProcs, packed), dupRecv;
+        countTraffic(dupSend);
         Pstream::exchange<labelList, label>(dupSend, dupRecv);
         for (label proci = 0; proci < nProcs; ++proci)
         {
@@ -373,6 +436,7 @@ void Foam::granular::particleExchange::returnRows
         b[0] = here.origIndex[k];
         for (label j = 0; j < width; ++j) b[1 + j] = rows[width*k + j];
     }
+    countTraffic(sendBuf);
     Pstream::exchange<scalarList, scalar>(sendBuf, recvBuf);
 
     local.setSize(width*owner_.size());
@@ -414,6 +478,7 @@ void Foam::granular::particleExchange::sumCopies
         }
         forAll(buf, proci) toDem[proci].transfer(buf[proci]);
     }
+    countTraffic(toDem);
     Pstream::exchange<List<Type>, Type>(toDem, fromFluid);
 
     Field<Type> total(owner_.size(), Zero);
@@ -446,6 +511,7 @@ void Foam::granular::particleExchange::sumCopies
             b[j] = total[idx[j]];
         }
     }
+    countTraffic(toFluid);
     Pstream::exchange<List<Type>, Type>(toFluid, fromDem);
 
     labelList next(nProcs, 0);

@@ -26,7 +26,32 @@ namespace granular
 
 class particleExchange
 {
+public:
+    //- What this rank sent to other ranks (issue 18: the scaling model is
+    //  built from counts, not timings). Payload: the particle rows;
+    //  sizes: the per-exchange all-to-all of message sizes that
+    //  Pstream::exchange makes (P - 1 labels a call). Self-sends are local
+    //  copies and not counted.
+    struct traffic
+    {
+        label steps = 0;           // distribute() calls (coupling steps)
+        label calls = 0;           // Pstream::exchange calls
+        label messages = 0;        // non-empty payload messages
+        double payloadBytes = 0;
+        double sizeBytes = 0;
+        double localParticles = 0; // DEM particles of this rank, summed
+        double hereParticles = 0;  // parcels received for the fluid
+        label lastLocal = 0;       // DEM particles of the last step
+    };
+
+private:
     const fvMesh& mesh_;
+
+    //- Counts of this rank's traffic since the start
+    mutable traffic traffic_;
+
+    template<class Type>
+    void countTraffic(const List<Type>& send) const;
 
     //- Bounding boxes of every fluid rank's cells (P entries)
     List<boundBox> procBb_;
@@ -115,6 +140,15 @@ public:
 
     //- True when p lies inside another rank's (halo-widened) box
     bool inOtherRank(const point& p, scalar halo) const;
+
+    //- This rank's traffic since the start
+    const traffic& trafficCounts() const { return traffic_; }
+
+    //- Per coupling step and rank: messages, bytes and particles, largest
+    //  and mean over ranks, beside the bytes an array of the global
+    //  particle count on every rank would move (LIGGGHTS couple/cfd's
+    //  pattern) for the same data (collective: every rank calls it)
+    void reportTraffic(const label rowWidth) const;
 };
 
 } // End namespace granular
