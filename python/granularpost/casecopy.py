@@ -19,7 +19,7 @@ import sys
 # validation cases' run directories); matched against paths relative to
 # the case
 OUTPUTS = ["[1-9]*", "0.[0-9]*", "-[0-9]*", "processor*", "log.*", "postProcessing", "VTK",
-           "0/C", "0/Cx", "0/Cy", "0/Cz", "DEM/post", "DEM/restart", "DEM/in.params",
+           "0/C", "0/Cx", "0/Cy", "0/Cz", "0/V", "DEM/post", "DEM/restart", "DEM/in.params",
            "DEM/in.damping", "DEM/in.positions", "DEM/data.positions", "constant/polyMesh", "constant/inletVelocity", "results",
            "runRecord", "system/derivedParameters", "run", "run-*", ".Allrun.lock",
            ".Allrun.pid", "__pycache__", "*.pyc", "compare.txt"]

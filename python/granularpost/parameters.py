@@ -287,7 +287,30 @@ def _timesteps(p):
     return err
 
 
-FAMILY_CHECKS = {"conveying": _conveying, "validation": _timesteps}
+def _round_pipe(p):
+    """The 3-D round pipe (granularpost.roundpipe): the particles must fit
+    its random insertion, the pipe its particles."""
+    from . import roundpipe
+    err = []
+    if p["d"] >= 0.5 * p["pipeDiameter"]:
+        err.append("keyword d value %g: not smaller than the pipe radius %g"
+                   % (p["d"], 0.5 * p["pipeDiameter"]))
+        return err
+    cap = roundpipe.capacity(p)
+    if p["nParticles"] > cap:
+        err.append("keyword nParticles value %d: more than fit the pipe; allowed: at most %d "
+                   "(the 3-D random insertion up to volume fraction %g of the centres' "
+                   "region for d %g, pipeDiameter %g, pipeLength %g)"
+                   % (p["nParticles"], cap, roundpipe.PACK_MAX, p["d"], p["pipeDiameter"],
+                      p["pipeLength"]))
+    pav = p.get("pAverageFrom")
+    if pav is not None and pav >= p["endTime"]:
+        err.append("keyword pAverageFrom value %g: not inside the run (endTime %g s of gas flow); "
+                   "allowed: [0, endTime)" % (pav, p["endTime"]))
+    return err
+
+
+FAMILY_CHECKS = {"conveying": _conveying, "validation": _timesteps, "roundPipe": _round_pipe}
 
 
 def fingerprint(params_path, schema_path):

@@ -57,13 +57,13 @@ def _times(case):
 
 def _fields(case):
     """The fields every written time must hold: those of 0/ that the solver
-    writes (generated cell-centre files excluded), and U and phi (a pipe
+    writes (generated cell-centre and cell-volume files excluded), and U and phi (a pipe
     case writes its 0/U when a run starts)."""
     names = set()
     d = os.path.join(case, "0")
     if os.path.isdir(d):
         names |= {f for f in os.listdir(d) if os.path.isfile(os.path.join(d, f))
-                  and not re.match(r"^C[xyz]?$", f) and not f.endswith((".orig", ".tmp"))}
+                  and not re.match(r"^(C[xyz]?|V)$", f) and not f.endswith((".orig", ".tmp"))}
     return sorted(names | {"phi", "U"})
 
 

@@ -111,3 +111,16 @@ add_test(NAME tutorial_startupPacking
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startupPacking.sh ${GF_WORK}/tutorial_startupPacking)
 set_tests_properties(tutorial_startupPacking PROPERTIES LABELS tutorial TIMEOUT 1200
                      ENVIRONMENT "GF_ROOT=${GF_ROOT};PYTHONPATH=${GF_ROOT}/python")
+# the 3-D round pipe (issue 18 item 1): the divided void fraction's solid
+# volume on the O-grid's cells to 1e-6 (400 particles at random, through
+# the wall's polygon and the block interfaces; about 30 s), and the
+# tutorial's pipeline at reduced size (2000 particles in a 0.25 m pipe,
+# 0.05 s settling on the temporary floor, 0.01 s of gas; 1-3 minutes)
+add_test(NAME validation_roundPipeConservation
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/roundPipeConservation.sh ${GF_WORK}/validation_roundPipeConservation)
+set_tests_properties(validation_roundPipeConservation PROPERTIES LABELS validation TIMEOUT 600
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+gf_case_test(tutorial_roundPipe3D_short tutorial 900
+             ${GF_TUT}/pneumaticConveying/roundPipe3D
+             nParticles=2000 pipeLength=0.25 nCellsAxial=62 settleTime=0.05
+             endTime=0.01 writeInterval=0.005)

@@ -251,19 +251,32 @@ bool Foam::granular::voidFractionModels::divided::exactShares
     const scalar Vp = 4.0/3.0*constant::mathematical::pi*pow3(r);
     const scalar outside = max(Vp - overlap(meshBb_), scalar(0));
     const scalar missing = Vp - inCells - outside;
+    // an excess is never another rank's part (overlapping boxes, or the
+    // overlap formula's round-off past its tolerance): the sampled points
+    if (missing < -1e-9*Vp) return false;
+    // the whole sphere here (its cells, or past the mesh): the shares are
+    // scaled to sum to 1 exactly (the overlap formula's round-off, up to
+    // 1e-9 of the volume, would otherwise add up over the particles: 6e-10
+    // of the solid volume over 400 particles on the round pipe's O-grid)
+    const bool addOutside = parcels.owned[k] && outside > 1e-12*Vp;
+    scalar scale = 1;
     if (missing > 1e-9*Vp)
     {
         const bool local =
             localBb_.contains(sb.min()) && localBb_.contains(sb.max());
         if (!Pstream::parRun() || local) return false;
     }
+    else if (parcels.owned[k] && inCells > 0)
+    {
+        scale = Vp/(inCells + (addOutside ? outside : 0));
+    }
     for (label i = 0; i < n; ++i)
     {
-        addShare(k, cells[i], vols[i]/Vp);
+        addShare(k, cells[i], scale*vols[i]/Vp);
     }
-    if (parcels.owned[k] && outside > 1e-12*Vp)
+    if (addOutside)
     {
-        addShare(k, parcels.cell[k], outside/Vp);
+        addShare(k, parcels.cell[k], scale*outside/Vp);
     }
     return true;
 }

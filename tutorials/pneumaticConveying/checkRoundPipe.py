@@ -1,0 +1,209 @@
+"""Self-check of a 3-D round-pipe run (issue 18 item 1), printing each
+figure and its target; exit 0 only when all hold:
+
+1. run record: the solver segments computed every fluid step 0..endTime
+2. particles: the last dump keeps every particle (nParticles), each inside
+   the pipe (0 <= x <= L, r <= R), no NaN/Inf; in a vertical pipe the solids
+   move up (mass-mean axial velocity > 0)
+3. solid volume: at every written time, sum over the cells of (1 - eps) V_c
+   (V_c from 0/V, the O-grid's cells are not of one volume) equals the
+   volume of the particles' spheres to 1e-6 relative. Cells at the
+   void-fraction floor clip the solid by design: then only "no more than
+   the particles" is asserted, and it is said
+4. momentum exchange: the solver's max relative mismatch between the drag
+   the fluid took and the particles' (log, "max relative mismatch") below
+   1e-10: equal and opposite
+5. continuity bound: the flow rate Q* = v/U (v the particles' mass-mean
+   axial velocity over the gas frames of the second half of the window)
+   at most 1/(1 - phi), phi the pipe's mean solid fraction as the fluid
+   sees it (solid volume over the mesh's volume; doc/physics.md's bound
+   holds for any cross-section: the total volume flux U A + S0 is the same
+   at every section, so Q* <= 1/(1 - phi) in the time mean)
+
+and writes results/radialProfiles.csv (granularpost.radial, annuli of equal
+area over the gas frames of the window's second half) and
+results/roundPipe.json with the figures."""
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+from granularpost import foamio, radial, runrecord
+
+FLOOR_DEFAULT = 0.1
+
+
+def dumps(case):
+    files = glob.glob(os.path.join(case, "DEM", "post", "dump.*.txt"))
+    return sorted(files, key=lambda f: int(re.findall(r"dump\.(\d+)\.txt", f)[0]))
+
+
+def read_dump(path):
+    """(step, columns dict of arrays) of a LIGGGHTS dump custom file."""
+    lines = open(path).read().split("\n")
+    step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
+    i = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
+    names = lines[i].split()[2:]
+    rows = np.array([list(map(float, l.split())) for l in lines[i + 1:] if l.strip()])
+    rows = rows.reshape(-1, len(names))
+    return step, {n: rows[:, k] for k, n in enumerate(names)}
+
+
+def porosity_floor(case):
+    txt = open(os.path.join(case, "constant", "couplingProperties")).read()
+    model = re.search(r"^\s*voidFractionModel\s+(\w+)\s*;", txt, re.M).group(1)
+    m = re.search(model + r"Coeffs\s*\{[^}]*minVoidFraction\s+([0-9.eE+-]+)", txt)
+    return float(m.group(1)) if m else FLOOR_DEFAULT
+
+
+def written_times(case):
+    out = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if t > 0 and os.path.isfile(os.path.join(case, name, "voidfraction")):
+            out.append((t, name))
+    return [n for _, n in sorted(out)]
+
+
+def main(case):
+    par = foamio.read_params(os.path.join(case, "system", "parameters"))
+    ok = True
+    res = {}
+    covered, msg = runrecord.coverage(case, par["endTime"], par["dtFluid"])
+    print("checkRoundPipe: run record: %s" % msg)
+    if not covered:
+        return 1
+    files = dumps(case)
+    if not files:
+        print("checkRoundPipe: no particle dump")
+        return 1
+    R, L = par["pipeRadius"], par["pipeLength"]
+    n_expect = int(par["nParticles"])
+    step, last = read_dump(files[-1])
+    pos = np.column_stack([last["x"], last["y"], last["z"]])
+    vel = np.column_stack([last["vx"], last["vy"], last["vz"]])
+    r = np.hypot(pos[:, 1], pos[:, 2])
+    bad = int(np.sum(~np.isfinite(np.column_stack([pos, vel]))))
+    outside = int(np.sum((r > R) | (pos[:, 0] < 0) | (pos[:, 0] > L)))
+    va = float(np.sum(last["mass"] * vel[:, 0]) / np.sum(last["mass"]))
+    kept = len(pos) == n_expect and bad == 0 and outside == 0
+    print("checkRoundPipe: %s: %d particles (expected %d), %d outside the pipe, %d "
+          "non-finite values, mass-mean axial velocity %.4f m/s, max r %.5f m (R %.5f)"
+          % (os.path.basename(files[-1]), len(pos), n_expect, outside, bad, va, r.max(), R))
+    carried = va > 0 or par["inclination"] <= 45
+    if not carried:
+        print("checkRoundPipe: the solids are not carried up the vertical pipe")
+    ok &= kept and carried
+    res.update(particles=len(pos), expected=n_expect, outside=outside, nonFinite=bad,
+               axialVelocity=va)
+
+    # 3. the solid volume the fluid sees, at every written time
+    vfile = os.path.join(case, "0", "V")
+    V = np.array(foamio.read_internal(vfile), float)
+    v_part = float(np.sum(4.0 / 3.0 * math.pi * last["radius"] ** 3))
+    floor = porosity_floor(case)
+    worst, worst_t, nfloor_any = 0.0, None, 0
+    times = written_times(case)
+    for t in times:
+        eps = np.array(foamio.read_internal(os.path.join(case, t, "voidfraction"), len(V)), float)
+        gap = (float(np.sum((1.0 - eps) * V)) - v_part) / v_part
+        nfloor = int(np.sum(eps <= floor + 1e-9))
+        nfloor_any += nfloor
+        if worst_t is None or abs(gap) > abs(worst):
+            worst, worst_t = gap, t
+    if worst_t is None:
+        print("checkRoundPipe: no written time with a void fraction")
+        ok = False
+    else:
+        if nfloor_any:
+            cons = worst < 1e-6
+            note = ("; %d cell-times at the porosity floor %g, which clips the solid by design: "
+                    "asserted only that the fluid sees no more than the particles"
+                    % (nfloor_any, floor))
+        else:
+            cons = abs(worst) < 1e-6
+            note = ""
+        print("checkRoundPipe: solid volume seen by the fluid vs the particles' %.6e m3: "
+              "largest relative gap %+.2e at t = %s over %d written times (%d cells, mesh "
+              "volume %.6e m3 = %.4f pi R^2 L; target |gap| < 1e-6)%s"
+              % (v_part, worst, worst_t, len(times), len(V), V.sum(),
+                 V.sum() / (math.pi * R * R * L), note))
+        ok &= cons
+        res.update(solidVolumeGap=worst, cellsAtFloor=nfloor_any, cells=len(V))
+
+    # 4. equal and opposite exchange
+    mismatch = None
+    logf = os.path.join(case, "log.voidFractionPimpleFoam")
+    if os.path.isfile(logf):
+        for line in open(logf, errors="replace"):
+            if "max relative mismatch" in line:
+                mismatch = float(line.split()[-1])
+    if mismatch is None:
+        print("checkRoundPipe: no 'max relative mismatch' in %s" % logf)
+        ok = False
+    else:
+        print("checkRoundPipe: momentum exchange: max relative mismatch fluid/particle drag "
+              "%.3e (target < 1e-10: equal and opposite)" % mismatch)
+        ok &= mismatch < 1e-10
+        res.update(momentumMismatch=mismatch)
+
+    # 5. the flow rate against the continuity bound, and the radial profiles
+    dt_dem = par["dtFluid"] / par["nDem"]
+    n_settle = int(round(par["settleTime"] / dt_dem))
+    gas = []
+    for f in files:
+        s = int(re.findall(r"dump\.(\d+)\.txt", f)[0])
+        if s > n_settle:
+            gas.append((s, f))
+    half = gas[len(gas) // 2:] if gas else []
+    frames, qs = [], []
+    for s, f in half:
+        _, c = read_dump(f)
+        p = np.column_stack([c["x"], c["y"], c["z"]])
+        v = np.column_stack([c["vx"], c["vy"], c["vz"]])
+        frames.append({"pos": p, "vel": v, "radius": c["radius"], "mass": c["mass"]})
+        qs.append(float(np.sum(c["mass"] * v[:, 0]) / np.sum(c["mass"])) / par["Ugas"])
+    if not frames:
+        print("checkRoundPipe: no gas-phase dump for the flow rate")
+        ok = False
+    else:
+        phi = v_part / float(V.sum())
+        bound = 1.0 / (1.0 - phi)
+        q = float(np.mean(qs))
+        below = q <= bound
+        t0 = (half[0][0] - n_settle) * dt_dem
+        t1 = (half[-1][0] - n_settle) * dt_dem
+        print("checkRoundPipe: flow rate Q* = v/U = %.4f over %d gas frames (t = %.4g..%.4g s), "
+              "continuity bound 1/(1 - phi) = %.4f (phi = %.4f, solid volume over the mesh's): "
+              "%s" % (q, len(qs), t0, t1, bound, phi,
+                      "below" if below else "ABOVE CONTINUITY BOUND"))
+        if t1 < 0.5:
+            print("checkRoundPipe: (a short window: the solids are still accelerating, Q* is "
+                  "not yet the steady flow rate)")
+        ok &= below
+        prof = radial.profiles(frames, R, L, n=8, equal="area")
+        os.makedirs(os.path.join(case, "results"), exist_ok=True)
+        radial.write_csv(os.path.join(case, "results", "radialProfiles.csv"), prof)
+        print("checkRoundPipe: radial profiles (8 annuli of equal area) in "
+              "results/radialProfiles.csv:")
+        for k in range(len(prof["r_mid"])):
+            print("  r %.4f..%.4f m: concentration %.4f, axial velocity %.3f m/s (%d)"
+                  % (prof["edges"][k], prof["edges"][k + 1], prof["concentration"][k],
+                     prof["velocity"][k], prof["count"][k]))
+        res.update(Qstar=q, phi=phi, bound=bound, window=[t0, t1])
+    os.makedirs(os.path.join(case, "results"), exist_ok=True)
+    res["pass"] = bool(ok)
+    with open(os.path.join(case, "results", "roundPipe.json"), "w") as fh:
+        json.dump(res, fh, indent=1)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "."))
