@@ -413,6 +413,7 @@ void Foam::granular::granularCoupling::openBudget()
     // The per-step momentum budget costs a global sum and a line of output
     // every coupling step: written only when asked for (the validations)
     budget_ = dict_.lookupOrDefault<Switch>("momentumBudget", false);
+    voidFraction_->tallyVolumes(budget_);
     if (budget_ && Pstream::master())
     {
         mkDir("postProcessing/coupling");
@@ -427,9 +428,13 @@ void Foam::granular::granularCoupling::openBudget()
         budgetFile_().precision(16);
         budgetFile_()
             << "# time Ffluid(3) Fparticles(3) Pfluid(3) Pparticles(3)"
-            << " nParticles nClippedCells Jpending(3)" << nl
+            << " nParticles nClippedCells Jpending(3)"
+            << " VsDeposited Vparticles" << nl
             << "# Fparticles: coupling force of the last DEM step;"
-            << " Jpending: drag impulse the fluid owes the next step" << nl;
+            << " Jpending: drag impulse the fluid owes the next step;"
+            << " VsDeposited: solid volume the void-fraction model put in"
+            << " the cells (before minVoidFraction clips it), Vparticles:"
+            << " the particles' volume, at the step's update" << nl;
     }
 }
 
@@ -739,7 +744,9 @@ void Foam::granular::granularCoupling::evolve
                 << Pf.x() << ' ' << Pf.y() << ' ' << Pf.z() << ' '
                 << Pp.x() << ' ' << Pp.y() << ' ' << Pp.z() << ' '
                 << dem_->nGlobal() << ' ' << nClipped_ << ' '
-                << j[0] << ' ' << j[1] << ' ' << j[2] << nl;
+                << j[0] << ' ' << j[1] << ' ' << j[2] << ' '
+                << voidFraction_->depositedVolume() << ' '
+                << voidFraction_->particleVolume() << nl;
         }
     }
 }

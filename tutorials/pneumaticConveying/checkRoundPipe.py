@@ -9,7 +9,10 @@ figure and its target; exit 0 only when all hold:
    (V_c from 0/V, the O-grid's cells are not of one volume) equals the
    volume of the particles' spheres to 1e-6 relative. Cells at the
    void-fraction floor clip the solid by design: then only "no more than
-   the particles" is asserted, and it is said
+   the particles" is asserted, and it is said; and at every coupling
+   step the solid volume the divided model deposited before the floor
+   (postProcessing/coupling/momentum_*.dat, momentumBudget yes) equals the
+   particles' to 1e-6
 4. momentum exchange: the solver's max relative mismatch between the drag
    the fluid took and the particles' (log, "max relative mismatch") below
    1e-10: equal and opposite
@@ -137,6 +140,32 @@ def main(case):
                  V.sum() / (math.pi * R * R * L), note))
         ok &= cons
         res.update(solidVolumeGap=worst, cellsAtFloor=nfloor_any, cells=len(V))
+    # ... and at every coupling step, before the floor: the volume the
+    # void-fraction model deposited against the particles' (the budget
+    # file's last two columns, momentumBudget yes)
+    budget = sorted(glob.glob(os.path.join(case, "postProcessing", "coupling", "momentum_*.dat")))
+    dep = []
+    for b in budget:
+        for line in open(b):
+            if line.startswith("#"):
+                continue
+            c = line.split()
+            if len(c) >= 20:
+                dep.append((float(c[0]), float(c[18]), float(c[19]), int(float(c[14]))))
+    if not dep:
+        print("checkRoundPipe: no deposited-volume columns in postProcessing/coupling/"
+              "momentum_*.dat (couplingProperties momentumBudget yes)")
+        ok = False
+    else:
+        gaps = [(vs - vp) / vp for _, vs, vp, _ in dep]
+        k = int(np.argmax(np.abs(gaps)))
+        clipped = sum(1 for d in dep if d[3] > 0)
+        print("checkRoundPipe: solid volume the void fraction deposited vs the particles' at "
+              "every coupling step (before the floor): largest relative gap %+.2e at t = %g "
+              "over %d steps (target |gap| < 1e-6); %d steps had cells clipped at the floor"
+              % (gaps[k], dep[k][0], len(dep), clipped))
+        ok &= abs(gaps[k]) < 1e-6
+        res.update(depositedGap=gaps[k], couplingSteps=len(dep), stepsClipped=clipped)
 
     # 4. equal and opposite exchange
     mismatch = None

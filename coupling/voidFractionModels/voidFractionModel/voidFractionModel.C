@@ -19,7 +19,10 @@ Foam::granular::voidFractionModel::voidFractionModel
 :
     mesh_(mesh),
     coeffs_(coeffs),
-    minVoidFraction_(coeffs.lookupOrDefault<scalar>("minVoidFraction", 0.1))
+    minVoidFraction_(coeffs.lookupOrDefault<scalar>("minVoidFraction", 0.1)),
+    tally_(false),
+    depositedVolume_(0),
+    particleVolume_(0)
 {
     if (minVoidFraction_ <= 0 || minVoidFraction_ >= 1)
     {
@@ -79,6 +82,19 @@ Foam::label Foam::granular::voidFractionModel::update
 
     scalarField Vs(mesh_.nCells(), 0);
     addSolidVolume(parcels, exchange, Vs);
+    if (tally_)
+    {
+        scalar Vp = 0;
+        forAll(parcels.x, k)
+        {
+            if (parcels.owned[k])
+            {
+                Vp += 4.0/3.0*constant::mathematical::pi*pow3(parcels.r[k]);
+            }
+        }
+        depositedVolume_ = returnReduce(sum(Vs), sumOp<scalar>());
+        particleVolume_ = returnReduce(Vp, sumOp<scalar>());
+    }
     porosity(Vs, eps);
 
     label nClip = 0;

@@ -36,6 +36,14 @@ protected:
     const dictionary& coeffs_;
     scalar minVoidFraction_;
 
+    //- The last update's solid volume deposited into the cells before the
+    //  floor (sum of Vs) and the owned particles' volume, both summed over
+    //  the ranks; computed only when tallyVolumes(true) asked for them (the
+    //  momentum budget file's columns: two global sums a coupling step)
+    mutable bool tally_;
+    mutable scalar depositedVolume_;
+    mutable scalar particleVolume_;
+
     //- Per parcel (owned and halo copies) the cells of this rank it
     //  exchanges drag with and their weights, filled once per coupling
     //  step by update: the porosity, the drag and the field reads all use
@@ -169,6 +177,13 @@ public:
     virtual bool spreadsDrag() const { return false; }
 
     scalar minVoidFraction() const { return minVoidFraction_; }
+
+    //- Ask update for the volume sums below (the budget file's)
+    void tallyVolumes(const bool on) const { tally_ = on; }
+    //- Solid volume the last update deposited, before the floor clips it
+    scalar depositedVolume() const { return depositedVolume_; }
+    //- The owned particles' volume at the last update
+    scalar particleVolume() const { return particleVolume_; }
 };
 
 } // End namespace granular
