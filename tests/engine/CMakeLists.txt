@@ -120,6 +120,12 @@ add_test(NAME validation_roundPipeConservation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/roundPipeConservation.sh ${GF_WORK}/validation_roundPipeConservation)
 set_tests_properties(validation_roundPipeConservation PROPERTIES LABELS validation TIMEOUT 600
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+# the round pipe's wall electrostatics option (mode cylinder): Lambda 5
+# moves the particles toward the wall, Lambda 0 does not (about 15 s)
+add_test(NAME validation_roundPipeElectrostatics
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/roundPipeElectrostatics.sh ${GF_WORK}/validation_roundPipeElectrostatics)
+set_tests_properties(validation_roundPipeElectrostatics PROPERTIES LABELS validation TIMEOUT 600
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 gf_case_test(tutorial_roundPipe3D_short tutorial 900
              ${GF_TUT}/pneumaticConveying/roundPipe3D
              nParticles=2000 pipeLength=0.25 nCellsAxial=62 settleTime=0.05
