@@ -30,6 +30,26 @@ line=$(grep -m1 "divided void fraction:" "$c/log.voidFractionPimpleFoam")
 echo "solver: $line"
 ns=$(echo "$line" | sed -n 's/.* \([0-9][0-9]*\) sampled.*/\1/p')
 [ -n "$ns" ] && [ "$ns" -gt 0 ] || { echo "FAIL: no particle took sampled shares (the O-grid's outer cells)"; fail=1; }
+# where the particles sit: spheres through the mesh's polygonal wall (past
+# a chord of the 16-gon) and across the inner square's sides (the box
+# cells' and the outer blocks' interface): each must be represented
+"$GF_PYTHON" - "$c" <<'PY' || fail=1
+import math, os, sys
+c = sys.argv[1]
+R, a, rp = 0.02, 0.008, 0.0014
+pts = [list(map(float, l.split()))[4:7] for l in
+       open(os.path.join(c, "DEM", "data.positions")).read().split("Atoms")[1].split("\n") if l.strip()]
+def past_chord(y, z):
+    # the polygon's inner radius at the particle's angle: chords of 22.5 deg
+    t = math.atan2(z, y) % (math.pi / 8) - math.pi / 16
+    return math.hypot(y, z) + rp > R * math.cos(math.pi / 16) / math.cos(t)
+wall = sum(1 for x, y, z in pts if past_chord(y, z))
+inter = sum(1 for x, y, z in pts
+            if (abs(abs(y) - a) < rp and abs(z) < a + rp) or (abs(abs(z) - a) < rp and abs(y) < a + rp))
+print("positions: %d particles, %d through the mesh's polygonal wall, %d across the inner "
+      "block's sides" % (len(pts), wall, inter))
+sys.exit(0 if wall >= 10 and inter >= 10 else 1)
+PY
 # the written times: 4 fluid steps, each written
 nt=$(ls "$c"/*/voidfraction 2>/dev/null | grep -vc "/0/voidfraction")
 [ "$nt" -ge 4 ] || { echo "FAIL: $nt written times, expected 4"; fail=1; }
