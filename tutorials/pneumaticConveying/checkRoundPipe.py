@@ -24,7 +24,9 @@ figure and its target; exit 0 only when all hold:
    at every section, so Q* <= 1/(1 - phi) in the time mean)
 
 and writes results/radialProfiles.csv (granularpost.radial, annuli of equal
-area over the gas frames of the window's second half) and
+area over the gas frames of the window's second half), its plot
+radialProfiles.png, flowRate.csv (Q* and the solids' mass flux of every gas
+dump), pressure.csv (the section-mean pressure along the pipe) and
 results/roundPipe.json with the figures."""
 import glob
 import json
@@ -73,6 +75,72 @@ def written_times(case):
         if t > 0 and os.path.isfile(os.path.join(case, name, "voidfraction")):
             out.append((t, name))
     return [n for _, n in sorted(out)]
+
+
+def outputs(case, par, gas, n_settle, dt_dem, V, res):
+    """The slab scenes' series and profiles that apply to the round pipe:
+    results/flowRate.csv (every gas dump: time, Q*, the solids' mass flux
+    sum m v / L in kg/s), results/pressure.csv (the section-mean pressure
+    along the pipe, Pa, at the latest write and its time average pMean
+    where written) and results/radialProfiles.png (matplotlib, when
+    present)."""
+    out = os.path.join(case, "results")
+    with open(os.path.join(out, "flowRate.csv"), "w") as fh:
+        fh.write("# gas time (s), Q* = mass-mean axial velocity / Ugas, solids mass flux "
+                 "(kg/s) over the pipe (checkRoundPipe.py)\ntime,Qstar,massFlux\n")
+        for s, f in gas:
+            _, c = read_dump(f)
+            m = c["mass"]
+            v = float(np.sum(m * c["vx"]) / np.sum(m))
+            fh.write("%.8g,%.8g,%.8g\n" % ((s - n_settle) * dt_dem, v / par["Ugas"],
+                                           float(np.sum(m * c["vx"])) / par["pipeLength"]))
+    t = foamio.latest_time(case)
+    cfile = os.path.join(case, "0", "C")
+    if t != "0" and os.path.isfile(cfile):
+        C = np.array(foamio.read_internal(cfile), float)
+        x = np.round(C[:, 0] / (1e-9 * par["pipeLength"])).astype(np.int64)
+        keys, inv = np.unique(x, return_inverse=True)
+        vol = np.bincount(inv, weights=V)
+        xs = np.bincount(inv, weights=V * C[:, 0]) / vol
+        cols, names = [xs], ["x"]
+        for field in ("p", "pMean"):
+            path = os.path.join(case, t, field)
+            if os.path.isfile(path):
+                pf = np.array(foamio.read_internal(path, len(V)), float) * par["rhoF"]
+                cols.append(np.bincount(inv, weights=V * pf) / vol)
+                names.append(field + "_Pa")
+        with open(os.path.join(out, "pressure.csv"), "w") as fh:
+            fh.write("# section-mean (volume-weighted) pressure along the pipe at t = %s s "
+                     "(p kinematic x rhoF; pMean the average over every fluid step from "
+                     "pAverageStart)\n%s\n" % (t, ",".join(names)))
+            for row in zip(*cols):
+                fh.write(",".join("%.8g" % v for v in row) + "\n")
+        if len(cols) > 1:
+            res["pressureDrop"] = float(cols[-1][0] - cols[-1][-1])
+    prof_csv = os.path.join(out, "radialProfiles.csv")
+    if not os.path.isfile(prof_csv):
+        return
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    rows = [l.split(",") for l in open(prof_csv) if l[0].isdigit()]
+    r = [1e3 * float(q[2]) for q in rows]
+    fig, ax = plt.subplots(1, 2, figsize=(8, 3.2))
+    ax[0].step([1e3 * float(q[0]) for q in rows] + [1e3 * float(rows[-1][1])],
+               [float(q[3]) for q in rows] + [float(rows[-1][3])], where="post")
+    ax[0].set_xlabel("r (mm)")
+    ax[0].set_ylabel("solid fraction")
+    ax[1].plot(r, [float(q[4]) for q in rows], "o-")
+    ax[1].set_xlabel("r (mm)")
+    ax[1].set_ylabel("axial particle velocity (m/s)")
+    fig.suptitle("round pipe, annuli of equal area, t = %.4g..%.4g s"
+                 % tuple(res.get("window", (0, 0))), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "radialProfiles.png"), dpi=100)
+    plt.close(fig)
 
 
 def main(case):
@@ -228,6 +296,7 @@ def main(case):
                      prof["velocity"][k], prof["count"][k]))
         res.update(Qstar=q, phi=phi, bound=bound, window=[t0, t1])
     os.makedirs(os.path.join(case, "results"), exist_ok=True)
+    outputs(case, par, gas, n_settle, dt_dem, V, res)
     res["pass"] = bool(ok)
     with open(os.path.join(case, "results", "roundPipe.json"), "w") as fh:
         json.dump(res, fh, indent=1)
