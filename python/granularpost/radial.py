@@ -16,9 +16,14 @@ is binned by its centre's distance from the axis.
   in the annulus (NaN where empty); over several frames the particles of
   all frames are pooled, the concentration is the frames' mean
 
-The radius R is the pipe's (the DEM's cylinder); centres never come closer
-to the wall than their radius, so the last annulus of equal width is
-partly empty by construction.
+The radius R is the pipe's (the DEM's cylinder). Binned by centre
+(``split=False``), the spheres' centres never come closer to the wall than
+their radius, so the annuli within a radius of the wall stay empty by
+construction; ``split=True`` (the round pipe's check uses it) splits each
+sphere's volume and mass over the annuli by SPLIT_POINTS lattice points of
+the sphere, of equal weight (their sum is the sphere exactly; a point past
+R, a wall overlap, counts in the last annulus), so the wall layer's
+spheres fill the outer annulus as far as they reach.
 """
 
 import math
@@ -39,6 +44,18 @@ def edges(R, n, equal="area"):
     return e
 
 
+#: lattice points per axis of the split (6: 136 points inside the sphere)
+SPLIT_PER_AXIS = 6
+
+
+def sphere_points(n=SPLIT_PER_AXIS):
+    """Unit-sphere offsets: the centres of an n^3 lattice of the bounding
+    cube that lie inside the sphere (the divided void fraction's points)."""
+    c = -1 + (2 * np.arange(n) + 1.0) / n
+    g = np.stack(np.meshgrid(c, c, c, indexing="ij"), axis=-1).reshape(-1, 3)
+    return g[np.sum(g * g, axis=1) <= 1]
+
+
 def radial_distance(pos, axis=0, centre=(0.0, 0.0)):
     """Distance of each position (N x 3) from the pipe's axis (the
     coordinate axis ``axis`` through centre, the other two coordinates)."""
@@ -49,7 +66,7 @@ def radial_distance(pos, axis=0, centre=(0.0, 0.0)):
     return np.hypot(dy, dz)
 
 
-def profiles(frames, R, L, n=10, equal="area", axis=0, centre=(0.0, 0.0)):
+def profiles(frames, R, L, n=10, equal="area", axis=0, centre=(0.0, 0.0), split=False):
     """Radial profiles over frames, each a dict (or object) with pos (N x 3),
     vel (N x 3), radius (N) and optionally mass (N; else the volume weighs
     the mean velocity, the same for one density). Returns a dict:
@@ -77,10 +94,21 @@ def profiles(frames, R, L, n=10, equal="area", axis=0, centre=(0.0, 0.0)):
         w = vol if m is None else m
         r = radial_distance(pos, axis, centre)
         b = np.clip(np.searchsorted(e, r, side="right") - 1, 0, n - 1)
-        conc += np.bincount(b, weights=vol, minlength=n) / (area * L)
-        mom += np.bincount(b, weights=w * vel[:, axis], minlength=n)
-        mass += np.bincount(b, weights=w, minlength=n)
         count += np.bincount(b, minlength=n)
+        if split:
+            pts = sphere_points()
+            q = (pos[:, None, :] + rad[:, None, None] * pts[None, :, :]).reshape(-1, 3)
+            share = 1.0 / len(pts)
+            b = np.clip(np.searchsorted(e, radial_distance(q, axis, centre), side="right") - 1,
+                        0, n - 1)
+            rep = lambda a: np.repeat(a * share, len(pts))  # noqa: E731
+            conc += np.bincount(b, weights=rep(vol), minlength=n) / (area * L)
+            mom += np.bincount(b, weights=rep(w * vel[:, axis]), minlength=n)
+            mass += np.bincount(b, weights=rep(w), minlength=n)
+        else:
+            conc += np.bincount(b, weights=vol, minlength=n) / (area * L)
+            mom += np.bincount(b, weights=w * vel[:, axis], minlength=n)
+            mass += np.bincount(b, weights=w, minlength=n)
         phi += float(np.sum(vol)) / (math.pi * R * R * L)
         nf += 1
     if nf == 0:
@@ -90,7 +118,7 @@ def profiles(frames, R, L, n=10, equal="area", axis=0, centre=(0.0, 0.0)):
     r_mid = np.sqrt(0.5 * (e[1:] ** 2 + e[:-1] ** 2))
     return {"edges": e, "r_mid": r_mid, "area": area, "concentration": conc / nf,
             "velocity": vel_ax, "count": count, "phi": phi / nf, "frames": nf,
-            "equal": equal, "R": R, "L": L}
+            "equal": equal, "R": R, "L": L, "split": bool(split)}
 
 
 def write_csv(path, prof):
@@ -99,8 +127,10 @@ def write_csv(path, prof):
     e = prof["edges"]
     with open(path, "w") as fh:
         fh.write("# radial profiles of the round pipe (granularpost.radial): annuli of equal %s, "
-                 "R %.6g m, %d frames, pipe solid fraction %.6g\n"
-                 % (prof["equal"], prof["R"], prof["frames"], prof["phi"]))
+                 "R %.6g m, %d frames, pipe solid fraction %.6g, %s; count: particles by "
+                 "centre\n" % (prof["equal"], prof["R"], prof["frames"], prof["phi"],
+                               "each sphere split over the annuli" if prof.get("split")
+                               else "binned by centre"))
         fh.write("r_in,r_out,r_mid,concentration,axial_velocity,count\n")
         for k in range(len(e) - 1):
             fh.write("%.6g,%.6g,%.6g,%.8g,%.8g,%d\n"

@@ -81,6 +81,32 @@ class TestRadial(_util.TmpDirCase):
         self.assertEqual(len(rows), 4)
         self.assertTrue(rows[0].endswith(",2\n"))
 
+    def test_split(self):
+        self.assertEqual(len(radial.sphere_points()), 136)
+        rng = np.random.default_rng(4)
+        f = uniform_frame(3000, rng, vel=lambda r: 5.0 + 0 * r, rmax=R - D / 2)
+        p = radial.profiles([f], R, L, n=8, equal="area", split=True)
+        self.assertTrue(p["split"])
+        # the split keeps the solid volume: the area-weighted mean is phi
+        mean = float(np.sum(p["concentration"] * p["area"]) / (math.pi * R * R))
+        self.assertAlmostEqual(mean / p["phi"], 1.0, places=12)
+        # spheres at the wall reach the outer annulus, binned by centre they do not
+        wall = {"pos": np.array([[0.5, R - D / 2, 0.0]]), "vel": np.array([[3.0, 0, 0]]),
+                "radius": np.array([D / 2]), "mass": np.array([1.0])}
+        e = radial.edges(R, 20, "width")
+        cen = radial.profiles([wall], R, L, n=20, equal="width")
+        spl = radial.profiles([wall], R, L, n=20, equal="width", split=True)
+        self.assertEqual(cen["concentration"][-1], 0.0)
+        self.assertGreater(spl["concentration"][-1], 0.0)
+        self.assertAlmostEqual(float(np.sum(spl["concentration"] * spl["area"])) * L,
+                               math.pi / 6 * D ** 3, places=18)
+        self.assertAlmostEqual(spl["velocity"][-1], 3.0, places=12)
+        # a sphere on the axis: its points fill the inner annuli
+        axisf = {"pos": np.array([[0.5, 0.0, 0.0]]), "vel": np.zeros((1, 3)),
+                 "radius": np.array([D / 2]), "mass": np.array([1.0])}
+        a = radial.profiles([axisf], R, L, n=20, equal="width", split=True)
+        self.assertTrue(np.all(a["concentration"][e[:-1] >= D / 2] == 0))
+
 
 if __name__ == "__main__":
     import unittest

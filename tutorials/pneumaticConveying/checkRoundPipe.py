@@ -24,7 +24,8 @@ figure and its target; exit 0 only when all hold:
    at every section, so Q* <= 1/(1 - phi) in the time mean)
 
 and writes results/radialProfiles.csv (granularpost.radial, annuli of equal
-area over the gas frames of the window's second half), its plot
+area over the gas frames of the window's second half, each sphere's volume
+split over them), its plot
 radialProfiles.png, flowRate.csv (Q* and the solids' mass flux of every gas
 dump), pressure.csv (the section-mean pressure along the pipe) and
 results/roundPipe.json with the figures."""
@@ -285,11 +286,11 @@ def main(case):
             print("checkRoundPipe: (a short window: the solids are still accelerating, Q* is "
                   "not yet the steady flow rate)")
         ok &= below
-        prof = radial.profiles(frames, R, L, n=8, equal="area")
+        prof = radial.profiles(frames, R, L, n=8, equal="area", split=True)
         os.makedirs(os.path.join(case, "results"), exist_ok=True)
         radial.write_csv(os.path.join(case, "results", "radialProfiles.csv"), prof)
-        print("checkRoundPipe: radial profiles (8 annuli of equal area) in "
-              "results/radialProfiles.csv:")
+        print("checkRoundPipe: radial profiles (8 annuli of equal area, each sphere split "
+              "over them by 136 points) in results/radialProfiles.csv:")
         for k in range(len(prof["r_mid"])):
             print("  r %.4f..%.4f m: concentration %.4f, axial velocity %.3f m/s (%d)"
                   % (prof["edges"][k], prof["edges"][k + 1], prof["concentration"][k],
