@@ -56,7 +56,7 @@ PHI_MAX = 0.64
 def schema_path(root=None):
     root = root or os.environ.get("GF_ROOT") or os.path.abspath(
         os.path.join(os.path.dirname(__file__), "..", ".."))
-    return os.path.join(root, pipecase.FAMILY, "pipe3D", "caseParameters.schema")
+    return os.path.join(root, pipecase.FAMILY, "caseParameters3D.schema")
 
 
 def radius(p):

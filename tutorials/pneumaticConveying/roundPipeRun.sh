@@ -9,7 +9,7 @@ gfCaseOptions "$@"
 [ ${#gfRest[@]} = 0 ] || { echo "${PWD##*/}: unknown argument '${gfRest[0]}' (allowed: -fresh, -help)" >&2; exit 2; }
 gfLockCase
 schema=caseParameters.schema
-[ -f "$schema" ] || schema="$GF_ROOT/tutorials/pneumaticConveying/pipe3D/caseParameters.schema"
+[ -f "$schema" ] || schema="$GF_ROOT/tutorials/pneumaticConveying/caseParameters3D.schema"
 gfCheckParameters "$schema" || { gfVerdict 1 "${PWD##*/} (bad caseParameters: nothing was run)"; exit 2; }
 "$GF_PYTHON" -m granularpost.casecopy instantiate . || { gfVerdict 1 "${PWD##*/} (no template)"; exit 1; }
 set -- $("$GF_PYTHON" -m granularpost.parameters get caseParameters --schema "$schema" endTime dtFluid)
