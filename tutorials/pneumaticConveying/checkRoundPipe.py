@@ -3,7 +3,8 @@ figure and its target; exit 0 only when all hold:
 
 1. run record: the solver segments computed every fluid step 0..endTime
 2. particles: the last dump keeps every particle (nParticles), each inside
-   the pipe (0 <= x <= L, r <= R), no NaN/Inf; in a vertical pipe the solids
+   the pipe (r <= R; along the periodic x within the neighbour skin d of
+   0..L), no NaN/Inf; in a vertical pipe the solids
    move up (mass-mean axial velocity > 0)
 3. solid volume: at every written time, sum over the cells of (1 - eps) V_c
    (V_c from 0/V, the O-grid's cells are not of one volume) equals the
@@ -163,7 +164,11 @@ def main(case):
     vel = np.column_stack([last["vx"], last["vy"], last["vz"]])
     r = np.hypot(pos[:, 1], pos[:, 2])
     bad = int(np.sum(~np.isfinite(np.column_stack([pos, vel]))))
-    outside = int(np.sum((r > R) | (pos[:, 0] < 0) | (pos[:, 0] > L)))
+    # periodic along x: LIGGGHTS maps a centre back into 0..L when it
+    # rebuilds its neighbour lists, so between rebuilds it may stand up to
+    # the skin (neighbor d) past either end
+    skin = par["d"]
+    outside = int(np.sum((r > R) | (pos[:, 0] < -skin) | (pos[:, 0] > L + skin)))
     va = float(np.sum(last["mass"] * vel[:, 0]) / np.sum(last["mass"]))
     kept = len(pos) == n_expect and bad == 0 and outside == 0
     print("checkRoundPipe: %s: %d particles (expected %d), %d outside the pipe, %d "
