@@ -35,7 +35,8 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       list_(nullptr), restartTime_(0), restartStep_(0), nChip_(0), nFrag_(0),
       nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
       planeAxis_(-1), planeZ0_(0), start_(0), outlet_(nullptr), outletMass_(0),
-      nOutlet_(0), mass0_(0), mass0Set_(false), growSpeed_(0.1), growMax_(0.05),
+      nOutlet_(0), mass0_(0), mass0Set_(false), tag0_(0), outletMass0_(0),
+      tagHigh_(0), growSpeed_(0.1), growMax_(0.05),
       rTrue_(nullptr), maxGrowOverlap_(0), growSince_(0), overlapMax_(0.01),
       waitMax_(2000), nBlocked_(0) {
   gfPlugins::ArgParser args(error, style);
@@ -81,7 +82,7 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
   restart_global = 1;
   rad_mass_vary_flag = 1;
   vector_flag = 1;
-  size_vector = 15;
+  size_vector = 17;
   global_freq = 1;
   extvector = 0;
 }
@@ -171,6 +172,11 @@ void FixBreakageGhadiri::setup(int) {
   if (!mass0Set_) {
     mass0_ = particleMass() + finesMass_ + outletMass_;
     mass0Set_ = true;
+    double t = 0.0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & groupbit)
+        t = std::max(t, static_cast<double>(atom->tag[i]));
+    MPI_Allreduce(&t, &tag0_, 1, MPI_DOUBLE, MPI_MAX, world);
   }
 }
 
@@ -178,6 +184,16 @@ double FixBreakageGhadiri::particleMass() const {
   double m = 0.0, all = 0.0;
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit)
+      m += atom->rmass[i];
+  MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+// The group's mass in atoms with tags up to tagMax (the original particles).
+double FixBreakageGhadiri::particleMass(double tagMax) const {
+  double m = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && atom->tag[i] <= tagMax)
       m += atom->rmass[i];
   MPI_Allreduce(&m, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
@@ -258,6 +274,8 @@ int FixBreakageGhadiri::removeAtOutlet(std::vector<int> &toDelete) {
         std::find(toDelete.begin(), toDelete.end(), i) == toDelete.end()) {
       toDelete.push_back(i);
       outletMass_ += atom->rmass[i];
+      if (atom->tag[i] <= tag0_)
+        outletMass0_ += atom->rmass[i];
       nOutlet_ += 1.0;
       ++n;
     }
@@ -660,8 +678,19 @@ void FixBreakageGhadiri::pre_exchange() {
   bigint nchange = nadd - static_cast<bigint>(toDelete.size()), nall = 0;
   MPI_Allreduce(&nchange, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   atom->natoms += nall;
-  if (atom->tag_enable)
+  if (atom->tag_enable) {
+    // new pieces (tag 0) get tags above any tag ever present: tag_extend
+    // would reuse the tags of atoms removed at the outlet, and an original
+    // particle (tag <= tag0_) must stay one (serial: see init)
+    double high = tagHigh_;
+    for (int i = 0; i < atom->nlocal; ++i)
+      high = std::max(high, static_cast<double>(atom->tag[i]));
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->tag[i] == 0)
+        atom->tag[i] = static_cast<int>(high += 1.0);
+    tagHigh_ = high;
     atom->tag_extend();
+  }
   if (atom->map_style) {
     atom->nghost = 0;
     atom->map_init();
@@ -767,7 +796,10 @@ double FixBreakageGhadiri::simTime() const {
 // that left the box). LIGGGHTS 3.8's thermo counts every decrease of the
 // atom count between two outputs as lost, deletions included: scenes with
 // an outlet or fines-only deletions use thermo_modify lost ignore and
-// check this entry instead.
+// check this entry instead. 16 the mass of the original particles (the
+// group's atoms at the first setup) still present, 17 their mass removed
+// at the outlet: M0 - 16 - 17 is the mass broken off them (attrited),
+// wherever it went.
 double FixBreakageGhadiri::compute_vector(int n) {
   if (n < 7) {
     const double v[7] = {nChip_,    nFrag_,    nInserted_,    finesMass_,
@@ -805,6 +837,10 @@ double FixBreakageGhadiri::compute_vector(int n) {
     MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
     return static_cast<double>(atom->natoms - all);
   }
+  case 15:
+    return particleMass(tag0_);
+  case 16:
+    return outletMass0_;
   }
   return 0.0;
 }
@@ -856,6 +892,9 @@ void FixBreakageGhadiri::write_restart(FILE *fp) {
       buf.push_back(atom->tag[i]);
       buf.push_back(rTrue_[i]);
     }
+  buf.push_back(tag0_);
+  buf.push_back(outletMass0_);
+  buf.push_back(tagHigh_);
   if (comm->me == 0) {
     const int size = static_cast<int>(buf.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -916,6 +955,9 @@ void FixBreakageGhadiri::restart(char *raw) {
     if (i >= 0 && i < atom->nlocal)
       rTrue_[i] = r;
   }
+  tag0_ = b[k++];
+  outletMass0_ = b[k++];
+  tagHigh_ = b[k++];
   restarted_ = true;
   // Events logged after the restart step by the run that wrote the restart
   // would be replayed; keep the log consistent by dropping them.

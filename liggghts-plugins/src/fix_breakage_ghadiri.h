@@ -104,6 +104,14 @@ private:
   double outletMass_, nOutlet_;
   double mass0_; // the mass balance's reference: mass at the first setup
   bool mass0Set_;
+  // the original particles: the group's atoms present at the first setup
+  // (tags up to tag0_; pieces get larger tags), their outlet mass and the
+  // mass of those still present, so that the mass broken off them (the
+  // attrited mass) is known wherever it went
+  double tag0_, outletMass0_;
+  // the largest tag ever given (tags of removed atoms are never reused)
+  double tagHigh_;
+  double particleMass(double tagMax) const;
   // Planar pieces are inserted shrunk (no overlap) and grow to their true
   // radius rTrue_ (0: not growing) at growSpeed_, paused while their
   // largest overlap / smaller diameter exceeds growMax_
