@@ -58,6 +58,17 @@ set_tests_properties(tutorial_solverLog PROPERTIES LABELS tutorial TIMEOUT 600
 # the fluidized-bed and parallel cases use both cores themselves
 set_tests_properties(validation_fluidizedBed validation_parallelConsistency
                      PROPERTIES RUN_SERIAL TRUE)
+# the bend scene (SPEC 7 E): 0.05 s of periodic flow, then 0.01 s with the
+# closed top, the side opening and breakage, at 20 m/s so that particles
+# break within it; the opening 0.3 m below the top (outletGap), where the
+# lifted block of particles is by then, so that particles leave through it
+# (the Allrun's own checks: mass balance with outlet and fines to 1e-12, no
+# lost atoms, every event logged, W'(t) monotone, the fit of D with its
+# residuals, the conveying checks that apply)
+gf_case_test(tutorial_attritionBend_short tutorial 600
+             ${GF_TUT}/pneumaticConveying/attritionBend
+             settleTime=0.05 bendTime=0.05 endTime=0.06 writeInterval=0.01 bendSample=0.0005
+             Ugas=20 outletGap=0.3)
 gf_case_test(tutorial_horizontalPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/horizontalPipe
              settleTime=0.05 endTime=0.02 writeInterval=0.01)
