@@ -364,9 +364,13 @@ def series(p, rows):
     out = []
     for r in rows:
         m0 = r["M0"]
+        w = (m0 - r["origMass"] - r["origOutletMass"]) / m0
+        w_in = (r["fines"] + r["mass"] - r["origMass"]) / m0
+        # a difference of sums: before any event its round-off (1e-17) may
+        # be negative; clipped to 0 within the monotonicity tolerance
         out.append({"time": (r["step"] - s_bend) * dt,
-                    "W": (m0 - r["origMass"] - r["origOutletMass"]) / m0,
-                    "W_inPipe": (r["fines"] + r["mass"] - r["origMass"]) / m0,
+                    "W": 0.0 if -MONO_TOL < w < 0 else w,
+                    "W_inPipe": 0.0 if -MONO_TOL < w_in < 0 else w_in,
                     "chips": int(r["chips"]), "frags": int(r["frags"]),
                     "outletCount": int(r["outletCount"]), "outletMass": r["outletMass"],
                     "fines": r["fines"], "massError": r["massError"], "lost": int(r["lost"])})
@@ -408,9 +412,12 @@ def check(case):
     dt, s_bend, _ = steps(par)
     t_end = ser[-1]["time"]
     want = float(par["endTime"]) - float(par["bendTime"])
-    verdict(abs(t_end - want) < 0.5 * float(par["bendSample"]) + dt,
-            "tallies reach %.6g s after the bend (endTime - bendTime = %g s), %d samples"
-            % (t_end, want, len(rows)))
+    # the samples fall on multiples of their interval in DEM steps, counted
+    # from step 0, not from the bend: the last is within one interval of
+    # the end
+    verdict(want - float(par["bendSample"]) - dt < t_end <= want + dt,
+            "tallies reach %.6g s after the bend (endTime - bendTime = %g s, samples every "
+            "%g s), %d samples" % (t_end, want, float(par["bendSample"]), len(rows)))
     m_init = initial_mass(par)
     err_fix = max(abs(r["massError"]) for r in rows)
     err_init = max(abs(r["mass"] + r["fines"] + r["outletMass"] - m_init) / m_init for r in rows)
