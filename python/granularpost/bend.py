@@ -224,7 +224,8 @@ def prepare(case):
     values, schema = params(case)
     if "rampStart" in values:
         raise ValueError("keyword rampStart: the bend scene has a fixed inlet")
-    bt, end, wi = float(values["bendTime"]), float(values["endTime"]), float(values["writeInterval"])
+    bt, end = float(values["bendTime"]), float(values["endTime"])
+    wi = float(values["writeInterval"])
     if not bt < end:
         raise ValueError("keyword bendTime value %g: must be before endTime %g s" % (bt, end))
     k = bt / wi
@@ -275,7 +276,8 @@ def set_phase(case, bent, switching):
 
 def set_segment(case, end):
     _write(os.path.join(case, "system", "segment"),
-           "// the end of this solver segment (the Allrun; system/controlDict)\nendTime %s;\n" % _f(end))
+           "// the end of this solver segment (the Allrun; system/controlDict)\n"
+           "endTime %s;\n" % _f(end))
 
 
 def _set_patch(text, patch, body):

@@ -108,7 +108,8 @@ class Switch(unittest.TestCase):
             self.assertRegex(u, r"outlet\n    \{\n        type +noSlip;\n    \}")
             self.assertRegex(u, r"sideOutlet\n    \{\n        type +pressureInletOutletVelocity;")
             self.assertRegex(p, r"outlet\n    \{\n        type +zeroGradient;\n    \}")
-            self.assertRegex(p, r"sideOutlet\n    \{\n        type +fixedValue;\n        value +uniform 0;")
+            self.assertRegex(p, r"sideOutlet\n    \{\n        type +fixedValue;\n"
+                                r"        value +uniform 0;")
             # the other patches as they were; a second switch changes nothing
             self.assertIn("inlet\n    {\n        type            fixedValue;", u)
             bend.switch(d, "5")
