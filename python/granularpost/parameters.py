@@ -287,7 +287,38 @@ def _timesteps(p):
     return err
 
 
-FAMILY_CHECKS = {"conveying": _conveying, "validation": _timesteps}
+def vibrated_capacity(p):
+    """How many beads the vibrated bed's random insertion can place: area
+    fraction PACK_MAX of the centres' region above the base's highest
+    position, (width - d) x (height - zBase0 - baseAmplitude - d)."""
+    d = float(p["d"])
+    free = float(p["height"]) - float(p["zBase0"]) - float(p["baseAmplitude"]) - d
+    return int(PACK_MAX * (float(p["width"]) - d) * max(free, 0.0) / (math.pi * d * d / 4))
+
+
+def _vibrated(p):
+    # tutorials/vibratedBed: the base stays above the fluid inlet (the
+    # piston gives the liquid no momentum), the beads fit, one bead thick
+    err = []
+    if p["baseAmplitude"] >= p["zBase0"]:
+        err.append("keyword zBase0 value %g: must exceed baseAmplitude %g (the base's lowest "
+                   "position stays above the fluid inlet at z = 0)" % (p["zBase0"],
+                                                                       p["baseAmplitude"]))
+    cap = vibrated_capacity(p)
+    if p["nParticles"] > cap:
+        err.append("keyword nParticles value %d: more than the random insertion places above "
+                   "the base; allowed: at most %d (raise height)" % (p["nParticles"], cap))
+    if abs(p["thickness"] - p["d"]) > 1e-9 * p["d"]:
+        err.append("keyword thickness value %g: the channel is one bead thick (d %g)"
+                   % (p["thickness"], p["d"]))
+    if p["averageFrom"] >= p["endTime"] and p["baseFrequency"] == 0:
+        err.append("keyword averageFrom value %g: not inside the run (endTime %g)"
+                   % (p["averageFrom"], p["endTime"]))
+    return err
+
+
+FAMILY_CHECKS = {"conveying": _conveying, "validation": _timesteps,
+                 "vibratedBed": _vibrated}
 
 
 def fingerprint(params_path, schema_path):

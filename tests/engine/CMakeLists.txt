@@ -58,6 +58,19 @@ set_tests_properties(tutorial_solverLog PROPERTIES LABELS tutorial TIMEOUT 600
 # the fluidized-bed and parallel cases use both cores themselves
 set_tests_properties(validation_fluidizedBed validation_parallelConsistency
                      PROPERTIES RUN_SERIAL TRUE)
+# the vibrated liquid-fluidized bed (SPEC 7 F): 400 beads, 1.6 s of flow
+# with the base at 2 Hz; its Allrun checks the beads, the base's motion,
+# the void fraction's volume and runs the analysis chain
+gf_case_test(tutorial_vibratedBed_short tutorial 600
+             ${GF_TUT}/vibratedBed
+             nParticles=400 settleTime=0.15 endTime=1.6 writeInterval=0.4
+             baseFrequency=2 analysisDiscard=0 analysisWindow=0.5 analysisWindows=2 analysisHeights=0.005,0.01)
+# the vibrated bed resumed: a split run against a continuous one, the
+# base's phase continuous
+add_test(NAME tutorial_vibratedRestart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vibratedRestart.sh ${GF_WORK}/tutorial_vibratedRestart)
+set_tests_properties(tutorial_vibratedRestart PROPERTIES LABELS tutorial TIMEOUT 900
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 gf_case_test(tutorial_horizontalPipe_short tutorial 900
              ${GF_TUT}/pneumaticConveying/horizontalPipe
              settleTime=0.05 endTime=0.02 writeInterval=0.01)
