@@ -64,7 +64,7 @@ set_tests_properties(validation_fluidizedBed validation_parallelConsistency
 gf_case_test(tutorial_vibratedBed_short tutorial 600
              ${GF_TUT}/vibratedBed
              nParticles=400 settleTime=0.15 endTime=1.6 writeInterval=0.4
-             baseFrequency=2 analysisDiscard=0 analysisWindow=0.5 analysisWindows=2 analysisHeights=0.005,0.01)
+             baseFrequency=2 analysisDiscard=0.02 analysisWindow=0.5 analysisWindows=2 analysisHeights=0.005,0.01)
 # the vibrated bed resumed: a split run against a continuous one, the
 # base's phase continuous
 add_test(NAME tutorial_vibratedRestart

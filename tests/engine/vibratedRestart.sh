@@ -20,7 +20,7 @@ prep() {
     gfCopyCase "$GF_ROOT/$rel" "$1" >/dev/null || exit 1
     [ -x "$1/Allrun" ] || { echo "FAIL: no tracked Allrun in $rel"; exit 1; }
     gfSetParams "$1/caseParameters" nParticles=300 settleTime=0.1 endTime=$2 writeInterval=0.6 \
-        baseFrequency=3 analysisDiscard=0 analysisWindow=0.34 analysisWindows=2 analysisHeights=0.005,0.01
+        baseFrequency=3 analysisDiscard=0.02 analysisWindow=0.34 analysisWindows=2 analysisHeights=0.005,0.01
     cat >>"$1/DEM/in.liggghts" <<'EOF'
 variable        exactEvery equal round(${writeInterval}/${dtDem})
 dump            exact all custom ${exactEvery} DEM/post/exact.*.txt id x y z vx vy vz
