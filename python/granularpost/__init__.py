@@ -20,4 +20,4 @@ Put on PYTHONPATH by etc/bashrc. See tutorials/tools/README.md."""
 __all__ = ["attrition", "casecopy", "caseio", "continuity", "csvio", "fluidizedbed", "foamio", "headline", "metrics",
            "parameters", "pipecase", "pipeline", "plots", "profiles", "references", "regime",
            "restitution", "runrecord", "series", "stats", "sweeprun", "synthetic",
-           "tradestudy", "vibratedbed", "electrostatics"]
+           "tradestudy", "vibratedbed", "vibratedcase", "electrostatics"]

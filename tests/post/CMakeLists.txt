@@ -5,7 +5,7 @@
 # Xvfb, and is skipped inside python when they are absent.
 # All at once: /usr/bin/python3 -m unittest discover -s tests/post -t .
 set(GF_POST_TESTS stats profiles regime tools sweep trade render references fluidized_check
-    honest paraview_files figures startup continuity attrition vibratedbed electrostatics)
+    honest paraview_files figures startup continuity attrition vibratedbed vibratedcase electrostatics)
 foreach(t ${GF_POST_TESTS})
   add_test(NAME post_${t}
            COMMAND /usr/bin/python3 -m unittest -v tests.post.test_${t}
