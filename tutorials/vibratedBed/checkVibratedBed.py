@@ -42,11 +42,16 @@ from granularpost import vibratedbed, vibratedcase
 TOL = 1e-6
 
 
+def lines(path):
+    with open(path, errors="replace") as fh:
+        return fh.read().splitlines()
+
+
 def join_base(case, dt):
     segs = []
     for f in glob.glob(os.path.join(case, "DEM", "post", "base_*.seg")):
         s = int(re.findall(r"base_(\d+)\.seg", f)[0])
-        rows = [l.split() for l in open(f) if l.strip() and not l.startswith("#")]
+        rows = [l.split() for l in lines(f) if l.strip() and not l.startswith("#")]
         segs.append((s * dt, [(float(a), float(b)) for a, b in rows]))
     segs.sort()
     out = []
@@ -80,7 +85,7 @@ def cost(case, p):
     if not os.path.exists(log):
         return None
     t, e, pairs = None, None, []
-    for line in open(log, errors="replace"):
+    for line in lines(log):
         m = re.match(r"^Time = (\S+)", line)
         if m:
             t = float(m.group(1))
@@ -140,7 +145,7 @@ def main(case):
     worst, nstl = 0.0, 0
     for s in glob.glob(os.path.join(case, "DEM", "post", "base_*.stl")):
         step = int(re.findall(r"base_(\d+)\.stl", s)[0])
-        zs = [float(l.split()[3]) for l in open(s) if l.strip().startswith("vertex")]
+        zs = [float(l.split()[3]) for l in lines(s) if l.strip().startswith("vertex")]
         if zs:
             nstl += 1
             worst = max(worst, max(abs(v - base_model(p, step, dt)) for v in zs))
