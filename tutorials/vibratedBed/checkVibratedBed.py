@@ -21,7 +21,7 @@ the exit code:
   homogeneous Di Felice balance (granularpost.references, as the
   fluidized-bed validation);
 * the CPU cost per simulated second of flow, from the solver log
-  (results/cost.json).
+  (results/check/metrics.json, with the control's porosity).
 
 --analysis: the analysis chain's results/metrics.json holds the drive's
 frequency and amplitude from the base's own record, within 1e-6.
@@ -214,7 +214,7 @@ def main(case):
         entries["cpuStartup"] = metrics.entry(c[1], "s", "CPU seconds to the first fluid step "
                                               "(DEM settling included)")
     if entries:
-        metrics.write(os.path.join(case, "results"), "vibratedBedCheck", case, entries)
+        metrics.write(os.path.join(case, "results", "check"), "vibratedBedCheck", case, entries)
     return 0 if ok else 1
 
 
