@@ -12,7 +12,7 @@ foreach(t ${GF_POST_TESTS})
            COMMAND /usr/bin/python3 -m unittest -v tests.post.test_${t}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(post_${t} PROPERTIES LABELS unit TIMEOUT 300
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;GF_ROOT=${CMAKE_SOURCE_DIR}")
 endforeach()
 # ParaView on a tiny real vertical-pipe run (case.foam and the particle
 # series stepping together, time 0 readable, the rendered scene): about
@@ -21,4 +21,4 @@ add_test(NAME post_paraview
          COMMAND /usr/bin/python3 -m unittest -v tests.post.test_paraview
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(post_paraview PROPERTIES LABELS tutorial TIMEOUT 600
-                     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;GF_ROOT=${CMAKE_SOURCE_DIR}")
