@@ -57,7 +57,8 @@ def tracked_files(src):
 TEMPLATE_FILE = "caseTemplate"
 # written from the parameters at run time (granularpost.pipecase)
 GENERATED = ["system/parameters", "constant/g", "DEM/in.params", "DEM/in.damping",
-             "DEM/in.scene", "DEM/in.positions", "DEM/data.positions", "0/U"]
+             "DEM/in.scene", "DEM/in.positions", "DEM/data.positions", "0/U",
+             "system/decomposeParDict"]
 
 
 def template_of(case):

@@ -251,6 +251,12 @@ def _conveying(p):
             err.append("keyword %s: given without rampStart, so no ramp would run; allowed: "
                        "add rampStart T (s since the start, settling included) or remove %s"
                        % (k, k))
+    # the case cuts the pipe into nProcs slabs of whole cell columns along
+    # its axis (granularpost.pipecase.decompose_par_dict)
+    if p.get("nProcs", 1) > p["nCellsX"]:
+        err.append("keyword nProcs value %d: more ranks than cells along the pipe (nCellsX %d; "
+                   "the fluid is decomposed along the axis, at least one cell column a rank); "
+                   "allowed: 1 to %d" % (p["nProcs"], p["nCellsX"], p["nCellsX"]))
     pav = p.get("pAverageFrom")
     if pav is not None and pav >= p["endTime"]:
         err.append("keyword pAverageFrom value %g: not inside the run (endTime %g s of gas flow); "

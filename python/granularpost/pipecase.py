@@ -23,12 +23,22 @@ that depends on them (nothing else writes gravity or damping):
   the settling has a temporary floor at the inlet end (insertion inletBlock)
 * ``0/U`` with plain values (the inlet: fixed, or the rampStart schedule), so
   ParaView's reader needs no expansion
+* ``system/decomposeParDict`` when nProcs > 1: the fluid cut into nProcs
+  slabs along the pipe axis (``simple``, n (nProcs 1 1)), the same slabs as
+  the DEM's ``processors ${nProcs} 1 1`` (DEM/in.liggghts), see
+  ``decompose_par_dict``; with nProcs 1 none (a stale one written here for
+  an earlier nProcs is removed)
+
+``check`` refuses, before anything runs, a decomposed run (nProcs > 1) of a
+DEM input using a fix that runs in serial only (``SERIAL_ONLY_FIXES``).
 
     python3 -m granularpost.pipecase CASE
+    python3 -m granularpost.pipecase check CASE
 """
 
 import math
 import os
+import re
 import sys
 
 from . import parameters, restitution
@@ -211,6 +221,78 @@ def electrostatics(p):
             % (_fmt(lam), mode, geo, _fmt(float(p.get("gravity", G)))))
 
 
+# DEM fix styles that do not run decomposed in this version, with the
+# reason: a case using one and nProcs > 1 stops before anything runs.
+# (Issue 18 item 4: when breakage/ghadiri runs in parallel, remove it here.)
+SERIAL_ONLY_FIXES = {
+    "breakage/ghadiri": "it supports serial runs only in this version (its contact-onset "
+                        "memory is not migrated between processors: LIGGGHTS would stop at "
+                        "its first run; issue 18 item 4)",
+}
+DECOMPOSE_MARK = "written by granularpost.pipecase from caseParameters nProcs"
+
+
+def _dem_inputs(case):
+    """The DEM input files of a case: DEM/in.liggghts and the DEM/in.*
+    files it may include."""
+    d = os.path.join(case, "DEM")
+    if not os.path.isdir(d):
+        return []
+    return sorted(os.path.join("DEM", f) for f in os.listdir(d)
+                  if f.startswith("in.") and os.path.isfile(os.path.join(d, f)))
+
+
+def serial_only_uses(case):
+    """[(file, line number, fix style)] of the serial-only fixes the DEM
+    input uses (comments skipped; a fix inside an if's quoted command
+    counts)."""
+    out = []
+    for rel in _dem_inputs(case):
+        with open(os.path.join(case, rel), errors="replace") as fh:
+            for n, line in enumerate(fh, 1):
+                code = line.split("#", 1)[0]
+                for style in SERIAL_ONLY_FIXES:
+                    if re.search(r"\bfix\s+\S+\s+\S+\s+" + re.escape(style) + r"(\s|\"|'|$)", code):
+                        out.append((rel, n, style))
+    return out
+
+
+def check_parallel(case, p):
+    """Error lines (naming caseParameters and nProcs) when the run cannot be
+    decomposed as asked; [] when it can (or runs on one rank)."""
+    n = int(p.get("nProcs", 1))
+    if n <= 1:
+        return []
+    err = []
+    for rel, line, style in serial_only_uses(case):
+        err.append("caseParameters: keyword nProcs value %d: the DEM input %s line %d uses fix %s, "
+                   "which cannot run decomposed: %s; allowed: nProcs 1 with %s (or remove the "
+                   "fix)" % (n, rel, line, style, SERIAL_ONLY_FIXES[style], style))
+    return err
+
+
+def decompose_par_dict(p):
+    """system/decomposeParDict for nProcs > 1: nProcs slabs of whole cell
+    columns along the pipe axis (simple, n (nProcs 1 1)).
+
+    The coupling works with any pair of decompositions (each DEM rank sends
+    a particle to every fluid rank whose cell box, widened by the halo,
+    holds it), but costs least when they coincide: the DEM's processors
+    nProcs 1 1 cuts its box into equal slabs along x, and so does simple
+    when nProcs divides nCellsX. Each rank's particles then go to its own
+    fluid rank, only those within a halo of a cut are copied to the
+    neighbour, and the fluid ranks' boxes do not overlap. scotch balances
+    cells as well but cuts a 250 x 10 strip along ragged lines whose boxes
+    overlap the neighbours' and the DEM slabs, so more particles travel and
+    are located twice."""
+    n = int(p["nProcs"])
+    return ("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+            "// %s: %d slabs along the pipe axis (x), as the DEM's processors %d 1 1\n"
+            "numberOfSubdomains %d;\n"
+            "method          simple;\n"
+            "coeffs          { n (%d 1 1); }\n" % (DECOMPOSE_MARK, n, n, n, n))
+
+
 def prepare(case, values=None, schema=None):
     """Write the parameter-dependent files of a pipe case; returns values."""
     schema = schema or schema_path()
@@ -219,6 +301,9 @@ def prepare(case, values=None, schema=None):
         if errors:
             raise ValueError("\n".join(errors))
     p = dict(values)
+    errors = check_parallel(case, p)
+    if errors:
+        raise ValueError("\n".join(errors))
     pav = p.get("pAverageFrom", 0.4 * float(p["endTime"]))
     res = ["FoamFile { version 2.0; format ascii; class dictionary; object parameters; }",
            "// every parameter of this run, defaults filled in (written from caseParameters",
@@ -270,11 +355,28 @@ def prepare(case, values=None, schema=None):
            + "variable settleFloor equal %d\n" % (1 if p["insertion"] == "inletBlock" else 0)
            + electrostatics(p))
     _write(os.path.join(case, "0", "U"), u_field(p))
+    dpd = os.path.join(case, "system", "decomposeParDict")
+    if int(p.get("nProcs", 1)) > 1:
+        _write(dpd, decompose_par_dict(p))
+    elif os.path.isfile(dpd) and DECOMPOSE_MARK in open(dpd).read():
+        os.remove(dpd)
     return p
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "check":
+        # before anything runs: may this case run as its nProcs asks?
+        case = argv[1] if len(argv) > 1 else "."
+        try:
+            values, errors = parameters.validate(os.path.join(case, "caseParameters"),
+                                                 schema_path())
+            errors = errors or check_parallel(case, values)
+        except (OSError, ValueError, KeyError) as e:
+            errors = [str(e)]
+        for e in errors:
+            sys.stderr.write("%s\n" % e)
+        return 2 if errors else 0
     case = argv[0] if argv else "."
     try:
         p = prepare(case)

@@ -43,7 +43,27 @@ FREE_ENTRIES = re.compile(r"^\s*(guards|momentumBudget|demScreen\w*|demLog|log\w
 RECORD = "runRecord"
 
 
+def _processor_dirs(case):
+    """processor0, processor1, ... of a decomposed case, [] when serial."""
+    return sorted((d for d in os.listdir(case) if re.match(r"^processor\d+$", d)
+                   and os.path.isdir(os.path.join(case, d))), key=lambda d: int(d[9:]))
+
+
 def _times(case):
+    """Written times (float, name), 0 excluded. A decomposed case's writes
+    are its processor directories' (a time any of them holds; the case's
+    own time directories are reconstructions of them, for the
+    post-processing)."""
+    procs = _processor_dirs(case)
+    if procs:
+        names = set()
+        for p in procs:
+            names |= {tn for _, tn in _own_times(os.path.join(case, p))}
+        return sorted((float(tn), tn) for tn in names)
+    return _own_times(case)
+
+
+def _own_times(case):
     out = []
     for name in os.listdir(case):
         if name == "0" or not os.path.isdir(os.path.join(case, name)):
@@ -67,20 +87,29 @@ def _fields(case):
     return sorted(names | {"phi", "U"})
 
 
-def incomplete_reason(case, name, fields):
-    """None if time directory ``name`` is a complete write, else why not."""
-    t = os.path.join(case, name)
+def _fields_reason(t, fields, prefix=""):
     for f in fields:
         p = os.path.join(t, f)
         if not os.path.isfile(p):
-            return "%s missing" % f
+            return "%s%s missing" % (prefix, f)
         size = os.path.getsize(p)
         with open(p, "rb") as fh:
             fh.seek(max(0, size - 200))
             if TRAILER not in fh.read():
-                return "%s cut short (%d bytes, no closing line)" % (f, size)
+                return "%s%s cut short (%d bytes, no closing line)" % (prefix, f, size)
     if not os.path.isfile(os.path.join(t, "uniform", "time")):
-        return "uniform/time missing"
+        return "%suniform/time missing" % prefix
+    return None
+
+
+def incomplete_reason(case, name, fields):
+    """None if time directory ``name`` is a complete write, else why not
+    (a decomposed case: in every processor directory)."""
+    procs = _processor_dirs(case)
+    for p in procs or [""]:
+        why = _fields_reason(os.path.join(case, p, name), fields, p and p + "/")
+        if why:
+            return why
     rst = os.path.join(case, "DEM", "restart", "liggghts.restart." + name)
     if not os.path.isfile(rst) or os.path.getsize(rst) == 0:
         return "its DEM restart DEM/restart/liggghts.restart.%s is missing or empty" % name
@@ -89,7 +118,19 @@ def incomplete_reason(case, name, fields):
 
 def has_outputs(case):
     return bool(_times(case)) or any(os.path.exists(os.path.join(case, p)) for p in (
-        "DEM/restart", "DEM/post", "log.voidFractionPimpleFoam", "postProcessing"))
+        "DEM/restart", "DEM/post", "log.voidFractionPimpleFoam", "postProcessing",
+        "processor0"))
+
+
+def stale_reconstructions(case, fields):
+    """Time directories of a decomposed case that reconstructPar must write
+    again: those whose processor write is gone (set aside) and those a
+    killed reconstructPar left incomplete."""
+    if not _processor_dirs(case):
+        return []
+    written = {tn for _, tn in _times(case)}
+    return [tn for _, tn in _own_times(case)
+            if tn not in written or _fields_reason(os.path.join(case, tn), fields) is not None]
 
 
 def _read(path):
@@ -204,15 +245,24 @@ def prepare(case, schema, end_time, dt, log=print):
         why = incomplete_reason(case, tn, fields)
         if why is None:
             break
-        dst = os.path.join(case, RECORD, "incomplete", tn)
-        if os.path.exists(dst):
-            shutil.rmtree(dst)
-        os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.move(os.path.join(case, tn), dst)
+        # a decomposed case: every processor directory's copy (those that
+        # hold it), and the reconstruction if any
+        for p in _processor_dirs(case) or [""]:
+            src = os.path.join(case, p, tn)
+            if not os.path.isdir(src):
+                continue
+            dst = os.path.join(case, RECORD, "incomplete", p, tn)
+            if os.path.exists(dst):
+                shutil.rmtree(dst)
+            os.makedirs(os.path.dirname(dst), exist_ok=True)
+            shutil.move(src, dst)
         prev = times[-2][1] if len(times) > 1 else "0"
         log("%s: time %s is an incomplete write (%s; the run was killed while writing?): moved "
             "to %s/incomplete/%s; resuming from %s" % (name, tn, why, RECORD, tn, prev))
         times.pop()
+    for tn in stale_reconstructions(case, fields):
+        # derived from the processor directories: written again after the run
+        shutil.rmtree(os.path.join(case, tn))
     latest = times[-1][0] if times else 0.0
     segs = read_segments(case)
     if segs and segs[-1][1] is None:

@@ -19,15 +19,8 @@ rm -rf "$work"; mkdir -p "$(dirname "$work")"
 gfCopyCase tutorials/pneumaticConveying/verticalPipe "$work" || exit 1
 cd "$work" || exit 1
 gfSetParams caseParameters endTime="$tend" settleTime=0.5 "$@"
-if [ "$np" -gt 1 ]; then
-    echo "nProcs $np;" >>caseParameters
-    cat >system/decomposeParDict <<EOD
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains $np;
-method simple;
-coeffs { n (1 $np 1); }
-EOD
-fi
+# nProcs > 1: the case writes its decomposeParDict (slabs along the pipe)
+[ "$np" -gt 1 ] && gfSetParams caseParameters nProcs="$np"
 load0=$(cut -d' ' -f1 /proc/loadavg)
 t0=$(date +%s.%N)
 GF_RENDER=0 ./Allrun >log.Allrun 2>&1

@@ -290,6 +290,115 @@ class TestRunRecord(_util.TmpDirCase):
         self.assertIn("nothing was computed", msg)
 
 
+class TestRunRecordParallel(_util.TmpDirCase):
+    """A decomposed case (nProcs 2): its writes are the processor
+    directories', the case's own time directories reconstructions of them."""
+
+    def setUp(self):
+        super().setUp()
+        self.case = os.path.join(self.tmp, "vp")
+        casecopy.copy_case(VERTICAL, self.case)
+        caseio.set_case_parameters(os.path.join(self.case, "caseParameters"), {"nProcs": 2})
+        self.msgs = []
+
+    def prepare(self, end=1.0):
+        out = runrecord.prepare(self.case, SCHEMA, end, 5e-5, log=self.msgs.append)
+        # decomposePar, after a fresh start's prepare
+        for p in ("processor0", "processor1"):
+            os.makedirs(os.path.join(self.case, p, "0"), exist_ok=True)
+        return out
+
+    def write(self, name, cut=None, reconstruct=True):
+        """One parallel write: both processors, the DEM restart, and (after
+        reconstructPar) the case's own time directory."""
+        write_time(os.path.join(self.case, "processor0"), name, restart=False)
+        write_time(os.path.join(self.case, "processor1"), name, cut=cut, restart=False)
+        os.makedirs(os.path.join(self.case, "DEM", "restart"), exist_ok=True)
+        with open(os.path.join(self.case, "DEM", "restart", "liggghts.restart." + name), "w") as fh:
+            fh.write("binary")
+        if reconstruct:
+            write_time(self.case, name, restart=False)
+
+    def test_resume_reads_the_processor_directories(self):
+        self.assertEqual(self.prepare(), ("fresh", 0.0))
+        runrecord._append_segment_line(self.case, "start 0 now")
+        # killed after the write at 0.5, before reconstructPar
+        self.write("0.5", reconstruct=False)
+        self.assertEqual(self.prepare(), ("resume", 0.5))
+        self.assertEqual(runrecord.read_segments(self.case)[-1][1:], [0.5, 10000, "interrupted"])
+        runrecord._append_segment_line(self.case, "start 0.5 now")
+        self.write("1")
+        self.assertEqual(runrecord.finish(self.case, 0.5, 1.0, 5e-5, 0, log=self.msgs.append), 0)
+        self.assertEqual(self.prepare(), ("complete", 1.0))
+        ok, msg = runrecord.coverage(self.case, 1.0, 5e-5)
+        self.assertTrue(ok, msg)
+
+    def test_half_written_processor_time_is_set_aside_with_its_reconstruction(self):
+        self.prepare()
+        runrecord._append_segment_line(self.case, "start 0 now")
+        self.write("0.5")
+        self.write("1", cut="p")                      # processor1 killed while writing p
+        self.assertEqual(self.prepare(end=2.0), ("resume", 0.5))
+        for p in ("processor0", "processor1"):
+            self.assertFalse(os.path.exists(os.path.join(self.case, p, "1")))
+            self.assertTrue(os.path.isdir(os.path.join(self.case, "runRecord", "incomplete", p, "1")))
+        self.assertFalse(os.path.exists(os.path.join(self.case, "1")))
+        self.assertTrue(any("processor1/p cut short" in m for m in self.msgs), self.msgs)
+
+    def test_cut_short_reconstruction_is_removed(self):
+        self.prepare()
+        runrecord._append_segment_line(self.case, "start 0 now")
+        self.write("0.5")
+        os.remove(os.path.join(self.case, "0.5", "U"))  # reconstructPar killed
+        self.assertEqual(self.prepare(end=2.0), ("resume", 0.5))
+        self.assertFalse(os.path.exists(os.path.join(self.case, "0.5")))
+        self.assertTrue(os.path.isdir(os.path.join(self.case, "processor1", "0.5")))
+
+
+class TestParallelRefusals(_util.TmpDirCase):
+    """nProcs is checked before anything runs, naming caseParameters and
+    the key: above the cells along the pipe, or with a serial-only fix."""
+
+    def setUp(self):
+        super().setUp()
+        self.case = os.path.join(self.tmp, "vp")
+        casecopy.copy_case(VERTICAL, self.case)
+        self.path = os.path.join(self.case, "caseParameters")
+
+    def test_more_ranks_than_cells(self):
+        caseio.set_case_parameters(self.path, {"nProcs": 251})
+        _, err = parameters.validate(self.path, SCHEMA)
+        self.assertTrue(any("keyword nProcs value 251" in e and "nCellsX 250" in e
+                            and e.startswith(self.path) for e in err), err)
+        caseio.set_case_parameters(self.path, {"nProcs": 250})
+        self.assertEqual(parameters.validate(self.path, SCHEMA)[1], [])
+
+    def test_breakage_is_refused_in_parallel(self):
+        from granularpost import pipecase
+        with open(os.path.join(self.case, "DEM", "in.liggghts"), "a") as fh:
+            fh.write("# fix old all breakage/ghadiri (a comment: not used)\n"
+                     "fix             brk all breakage/ghadiri file DEM/post/events.txt\n")
+        values, _ = parameters.validate(self.path, SCHEMA)
+        self.assertEqual(pipecase.check_parallel(self.case, values), [])   # nProcs 1: fine
+        values["nProcs"] = 2
+        err = pipecase.check_parallel(self.case, values)
+        self.assertEqual(len(err), 1, err)
+        self.assertIn("caseParameters: keyword nProcs value 2", err[0])
+        self.assertIn("DEM/in.liggghts", err[0])
+        self.assertIn("breakage/ghadiri", err[0])
+        with self.assertRaises(ValueError):
+            pipecase.prepare(self.case, values)
+
+    def test_decomposition_along_the_pipe(self):
+        from granularpost import pipecase
+        values, _ = parameters.validate(self.path, SCHEMA)
+        values["nProcs"] = 3
+        txt = pipecase.decompose_par_dict(values)
+        self.assertIn("numberOfSubdomains 3;", txt)
+        self.assertIn("method          simple;", txt)
+        self.assertIn("n (3 1 1)", txt)
+
+
 class TestPostprocessReadsCase(_util.TmpDirCase):
     """d and rhoF of the case, not SPEC's 2.8 mm and 1.205 kg/m3."""
 

@@ -11,29 +11,39 @@ schema=caseParameters.schema
 [ -f "$schema" ] || schema="$GF_ROOT/tutorials/pneumaticConveying/caseParameters.schema"
 gfCheckParameters "$schema" || { gfVerdict 1 "${PWD##*/} (bad caseParameters: nothing was run)"; exit 2; }
 "$GF_PYTHON" -m granularpost.casecopy instantiate . || { gfVerdict 1 "${PWD##*/} (no template)"; exit 1; }
+# nProcs > 1 with a DEM input that cannot run decomposed: stop now
+"$GF_PYTHON" -m granularpost.pipecase check . || { gfVerdict 1 "${PWD##*/} (refused: nothing was run)"; exit 2; }
 set -- $("$GF_PYTHON" -m granularpost.parameters get caseParameters --schema "$schema" endTime dtFluid)
 endT=$1; dtF=$2
 gfPrepareRun "$schema" "$endT" "$dtF" || { gfVerdict 1 "${PWD##*/} (refused: nothing was run)"; exit 2; }
 # gravity, damping, inlet, the resolved parameters: written from caseParameters
 "$GF_PYTHON" -m granularpost.pipecase . || { gfVerdict 1 "${PWD##*/} (bad caseParameters)"; exit 1; }
 P=system/parameters
+# nProcs > 1: the fluid decomposed along the pipe (system/decomposeParDict,
+# written by pipecase), the solver on nProcs ranks (gfSolverSegment), the
+# writes reconstructed into the case's time directories after each segment
+np=$(gfParam nProcs $P); np=${np:-1}
 mkdir -p DEM/post/vtk
 [ -f case.foam ] || : >case.foam
 case "$gfState" in
 complete)
     echo "${PWD##*/}: complete: the outputs reach endTime $endT s with these parameters; nothing to" \
         "compute (./Allrun -fresh runs it again). Re-checking the recorded run."
+    # a reconstruction an interruption cut short
+    [ "$np" -gt 1 ] && { gfReconstruct || { gfVerdict 1 "${PWD##*/} (reconstructPar failed)"; exit 1; }; }
     ;;
 *)
     [ "$gfState" = resume ] && echo "${PWD##*/}: resuming from t = $gfStart s (same parameters)"
     [ -d constant/polyMesh ] || gfBlockMesh || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     # for the post-processing tools: cell centres
     [ -f 0/C ] || gfRun postProcess -func writeCellCentres -time 0 >/dev/null
-    np=$(gfParam nProcs $P); np=${np:-1}
     if [ "$np" -gt 1 ] && [ ! -d processor0 ]; then
-        gfRun decomposePar || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
+        gfRun -overwrite decomposePar || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     fi
     gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam; src=$?
+    # a decomposed run: its writes (a failed segment's too) for the
+    # post-processing, the checks and ParaView
+    [ "$np" -gt 1 ] && { gfReconstruct || src=1; }
     # the particle series lists what is on disk, a failed segment's writes too
     "$GF_PYTHON" -m granularpost.series .
     [ $src = 0 ] || { gfVerdict 1 "${PWD##*/} (run failed; every earlier write kept: rerun ./Allrun to resume)"; exit 1; }
