@@ -36,6 +36,10 @@ RECORDED = ["constant/couplingProperties", "constant/transportProperties",
             "system/fvSchemes", "system/fvSolution", "system/blockMeshDict",
             "system/controlDict", "system/decomposeParDict", "DEM/in.liggghts",
             "DEM/in.insert", "0/p", "0/voidfraction"]
+# a file with this mark is written from caseParameters (a pipe case's
+# system/decomposeParDict, from nProcs): covered by the parameters, and
+# written after the record is made, so not compared
+FROM_PARAMETERS = "written by granularpost.pipecase from caseParameters"
 TRAILER = b"// ******"
 # entries that change what a run reports or when it stops, not its results:
 # they may change between segments (a guard limit raised to resume)
@@ -152,8 +156,11 @@ def _file_changes(case):
         cur = os.path.join(case, rel)
         if not os.path.exists(rec) and not os.path.exists(cur):
             continue
-        a = _strip(_read(rec)) if os.path.exists(rec) else []
-        b = _strip(_read(cur)) if os.path.exists(cur) else []
+        ta = _read(rec) if os.path.exists(rec) else ""
+        tb = _read(cur) if os.path.exists(cur) else ""
+        if FROM_PARAMETERS in ta or FROM_PARAMETERS in tb:
+            continue
+        a, b = _strip(ta), _strip(tb)
         if a == b:
             continue
         diff = [l for l in difflib.unified_diff(a, b, lineterm="", n=0)

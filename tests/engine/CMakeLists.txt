@@ -111,3 +111,27 @@ add_test(NAME tutorial_startupPacking
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/startupPacking.sh ${GF_WORK}/tutorial_startupPacking)
 set_tests_properties(tutorial_startupPacking PROPERTIES LABELS tutorial TIMEOUT 1200
                      ENVIRONMENT "GF_ROOT=${GF_ROOT};PYTHONPATH=${GF_ROOT}/python")
+# parallel from the case (issue 18): the vertical pipe with caseParameters
+# nProcs 2 (decomposeParDict written by the case, decomposePar, mpirun -np 2,
+# reconstructPar) against the serial run, positions by id within 1e-9 d over
+# a short window; and the restart round trip on 2 ranks. Both use both
+# cores. The long window (flow rates within their noise over 2 s of gas,
+# hours on this machine) is not in the default set: configure with
+# -DGF_LONG_TESTS=ON to register tutorial_parallelPipe_long (label long)
+add_test(NAME tutorial_parallelPipe
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe short)
+add_test(NAME tutorial_parallelPipe_horizontal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe_horizontal short horizontalPipe)
+add_test(NAME tutorial_restartRoundTrip_np2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restartRoundTrip.sh ${GF_WORK}/tutorial_restart_np2 2)
+set_tests_properties(tutorial_parallelPipe tutorial_parallelPipe_horizontal tutorial_restartRoundTrip_np2
+                     PROPERTIES LABELS tutorial TIMEOUT 1200 RUN_SERIAL TRUE
+                     ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+option(GF_LONG_TESTS "register the hours-long tests (label long)" OFF)
+if(GF_LONG_TESTS)
+  add_test(NAME tutorial_parallelPipe_long
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe_long long)
+  set_tests_properties(tutorial_parallelPipe_long
+                       PROPERTIES LABELS long TIMEOUT 14400 RUN_SERIAL TRUE
+                       ENVIRONMENT "GF_ROOT=${GF_ROOT}")
+endif()

@@ -9,8 +9,13 @@
 # every particle's position (by id, from a dedicated full-precision dump)
 # within 1e-12 of the domain size of A's and the final fluid fields (U, p,
 # phi, voidfraction) within 1e-10 of their largest magnitude.
+# With a second argument N (tutorial_restartRoundTrip_np2: 2) both runs
+# have caseParameters nProcs N: the resumed segment starts from the
+# processor directories' write and the DEM restart file, and the checks
+# read the reconstructed case.
+# Usage: restartRoundTrip.sh WORKDIR [nProcs]
 set -u
-work="$1"
+work="$1"; np="${2:-1}"
 . "$GF_ROOT/etc/caseFunctions"
 rel=tutorials/pneumaticConveying/verticalPipe
 rm -rf "$work"; mkdir -p "$work"
@@ -20,6 +25,7 @@ prep() {
     gfCopyCase "$GF_ROOT/$rel" "$1" >/dev/null || exit 1
     [ -x "$1/Allrun" ] || { echo "FAIL: no tracked Allrun in $rel"; exit 1; }
     gfSetParams "$1/caseParameters" settleTime=0.02 endTime=$2 writeInterval=0.005
+    [ "$np" = 1 ] || gfSetParams "$1/caseParameters" nProcs=$np
     # the tutorial's dump has 6 digits: one at every write with all 17
     cat >>"$1/DEM/in.liggghts" <<'EOF'
 variable        exactEvery equal round(${writeInterval}/${dtDem})
@@ -33,10 +39,10 @@ prep "$work/B" 0.005
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first segment"; exit 1; }
 gfSetParams "$work/B/caseParameters" endTime=0.01
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run B restart"; exit 1; }
-"$GF_PYTHON" - "$work" <<'PY'
+"$GF_PYTHON" - "$work" "$np" <<'PY'
 import glob, os, re, sys
 from granularpost import foamio
-w = sys.argv[1]
+w, np = sys.argv[1], int(sys.argv[2])
 ok = True
 def check(cond, what):
     global ok
@@ -69,6 +75,13 @@ log = open(os.path.join(B, "log.liggghts")).read()
 check("read_restart" in log and "Created orthogonal box" not in log,
       "B resumed from the DEM restart (no second settling)")
 check(all(os.path.isdir(os.path.join(B, t)) for t in ("0.005", "0.01")), "B kept the writes 0.005 and 0.01")
+if np > 1:
+    check(all(os.path.isdir(os.path.join(B, "processor%d" % k, t)) for k in range(np)
+              for t in ("0.005", "0.01")), "B's %d processor directories hold 0.005 and 0.01" % np)
+    seg2 = open(os.path.join(B, "log.voidFractionPimpleFoam")).read()
+    check(re.search(r"nProcs\s*:\s*%d" % np, seg2) is not None and "Starting time loop" in seg2
+          and os.path.isfile(os.path.join(B, "log.reconstructPar")),
+          "B's resumed segment ran on %d ranks and was reconstructed" % np)
 for f in ("log.voidFractionPimpleFoam.1", "log.liggghts.1"):
     check(os.path.isfile(os.path.join(B, f)), "first segment's %s kept" % f)
 check(sa == sb, "final DEM step %d (uninterrupted %d)" % (sb, sa))
@@ -87,7 +100,7 @@ for name in ("U", "p", "phi", "voidfraction"):
     scale = max(max(abs(v) for v in fa), 1e-300)
     dev = max(abs(a - b) for a, b in zip(fa, fb)) / scale if len(fa) == len(fb) else float("inf")
     check(dev <= 1e-10, "final %s within 1e-10 of its largest magnitude (%.3e)" % (name, dev))
-print("restart: max position difference %.3e of the domain size" % (dx / size))
+print("restart (nProcs %d): max position difference %.3e of the domain size" % (np, dx / size))
 print("PASS: restartRoundTrip" if ok else "FAIL: restartRoundTrip")
 sys.exit(0 if ok else 1)
 PY

@@ -320,7 +320,12 @@ class TestRunRecordParallel(_util.TmpDirCase):
             write_time(self.case, name, restart=False)
 
     def test_resume_reads_the_processor_directories(self):
+        from granularpost import pipecase
         self.assertEqual(self.prepare(), ("fresh", 0.0))
+        # written by pipecase after the record was made: no change to refuse
+        values, _ = parameters.validate(os.path.join(self.case, "caseParameters"), SCHEMA)
+        with open(os.path.join(self.case, "system", "decomposeParDict"), "w") as fh:
+            fh.write(pipecase.decompose_par_dict(values))
         runrecord._append_segment_line(self.case, "start 0 now")
         # killed after the write at 0.5, before reconstructPar
         self.write("0.5", reconstruct=False)
