@@ -116,7 +116,8 @@ set_tests_properties(tutorial_startupPacking PROPERTIES LABELS tutorial TIMEOUT 
 # reconstructPar) against the serial run, positions by id within 1e-9 d over
 # a short window; and the restart round trip on 2 ranks. Both use both
 # cores. The long window (flow rates within their noise over 2 s of gas,
-# hours on this machine) is not in the default set: configure with
+# serial 12 min, 2 ranks over an hour on this loaded 2-core machine) is
+# not in the default set: configure with
 # -DGF_LONG_TESTS=ON to register tutorial_parallelPipe_long (label long)
 add_test(NAME tutorial_parallelPipe
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe short)
