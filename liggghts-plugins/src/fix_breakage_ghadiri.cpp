@@ -36,9 +36,9 @@ FixBreakageGhadiri::FixBreakageGhadiri(LAMMPS *lmp, int narg, char **arg)
       nInserted_(0), finesMass_(0), nDeleted_(0), maxProtrusion_(0),
       planeAxis_(-1), planeZ0_(0), start_(0), outlet_(nullptr), outletMass_(0),
       nOutlet_(0), mass0_(0), mass0Set_(false), tag0_(0), outletMass0_(0),
-      tagHigh_(0), growSpeed_(0.1), growMax_(0.05),
-      rTrue_(nullptr), maxGrowOverlap_(0), growSince_(0), overlapMax_(0.01),
-      waitMax_(2000), nBlocked_(0) {
+      tagHigh_(0), growSpeed_(0.1), growMax_(0.05), rTrue_(nullptr),
+      maxGrowOverlap_(0), growSince_(0), overlapMax_(0.01), waitMax_(2000),
+      nBlocked_(0) {
   gfPlugins::ArgParser args(error, style);
   args.real("v_chip", p_.vChip, Range::above(0.0)).info("m/s");
   args.real("v_frag", p_.vFrag, Range::above(0.0)).info("m/s");
