@@ -14,14 +14,17 @@
 # processor directories' write and the DEM restart file, and the checks
 # read the reconstructed case. A third run C is then killed for real
 # (SIGTERM to its Allrun's process group, as a terminal's interrupt, after
-# its write at 0.005 s is complete and before 0.01 s), rerun to resume, and
-# held to the same targets against A.
+# its write at 0.005 s is complete), rerun to resume, and held to the same
+# targets against A. The 0.005 s between the writes take 0.4 s of wall
+# time on an idle machine: the kill must land at once (polled every 0.1 s;
+# gfWatchProgress runs its trap without waiting out its sleep).
 # Usage: restartRoundTrip.sh WORKDIR [nProcs]
 set -u
 work="$1"; np="${2:-1}"
 . "$GF_ROOT/etc/caseFunctions"
 rel=tutorials/pneumaticConveying/verticalPipe
 rm -rf "$work"; mkdir -p "$work"
+end=0.01
 prep() {
     # only the source files (gfCopyCase: tracked files, on the family's
     # template): the source directory may hold earlier outputs
@@ -36,14 +39,14 @@ dump            exact all custom ${exactEvery} DEM/post/exact.*.txt id x y z vx 
 dump_modify     exact sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
 EOF
 }
-prep "$work/A" 0.01
+prep "$work/A" $end
 prep "$work/B" 0.005
 (cd "$work/A" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run A"; exit 1; }
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || { echo "FAIL: run B first segment"; exit 1; }
-gfSetParams "$work/B/caseParameters" endTime=0.01
+gfSetParams "$work/B/caseParameters" endTime=$end
 (cd "$work/B" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run B restart"; exit 1; }
 if [ "$np" -gt 1 ]; then
-    prep "$work/C" 0.01
+    prep "$work/C" $end
     (cd "$work/C" && GF_RENDER=0 exec setsid ./Allrun >log.Allrun 2>&1) &
     cpid=$!
     # the write at 0.005 complete in every processor directory, its DEM
@@ -55,17 +58,18 @@ if [ "$np" -gt 1 ]; then
         done
         [ -s "$work/C/DEM/restart/couplingTiming.0.005" ]
     }
-    for ((n = 0; n < 600; n++)); do done5 && break; kill -0 $cpid 2>/dev/null || break; sleep 0.5; done
-    sleep 1
+    # polled every 0.1 s and killed at once (a 0.5 s poll plus 1 s of
+    # waiting let an idle CI machine finish a 0.01 s run before the kill)
+    for ((n = 0; n < 6000; n++)); do done5 && break; kill -0 $cpid 2>/dev/null || break; sleep 0.1; done
     # the Allrun leads its own process group (setsid): the group is its pid
     kill -TERM -- -"$cpid" 2>/dev/null
     wait $cpid
     (cd "$work/C" && GF_RENDER=0 ./Allrun >log.Allrun2 2>&1) || { echo "FAIL: run C resumed after the kill"; exit 1; }
 fi
-"$GF_PYTHON" - "$work" "$np" <<'PY'
+"$GF_PYTHON" - "$work" "$np" "$end" <<'PY'
 import glob, os, re, sys
 from granularpost import foamio
-w, np = sys.argv[1], int(sys.argv[2])
+w, np, end = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 ok = True
 def check(cond, what):
     global ok
@@ -89,7 +93,7 @@ for X in ["B", "C"] if np > 1 else ["B"]:
     B = os.path.join(w, X)
     if X == "C":
         segs = [l.split() for l in open(os.path.join(B, "runRecord", "segments")) if l.startswith("end")]
-        check(len(segs) == 2 and float(segs[0][1]) < 0.01 and segs[0][3] != "complete"
+        check(len(segs) == 2 and float(segs[0][1]) < end and segs[0][3] != "complete"
               and segs[1][3] == "complete",
               "C was killed before endTime and resumed (segments %s)"
               % "; ".join(" ".join(e[1:]) for e in segs))
