@@ -401,6 +401,29 @@ def decompose_par_dict(p):
             "coeffs          { n (%d 1 1); }\n" % (DECOMPOSE_MARK, n, n, n, n))
 
 
+def write_dem_params(case, values, writer):
+    """DEM/in.params: every value as a LIGGGHTS variable (numbers equal,
+    words string); writer names the module in the header."""
+    lines = ["# generated from caseParameters by granularpost.%s; do not edit" % writer]
+    for k, v in sorted(values.items()):
+        if isinstance(v, (int, float)):
+            lines.append("variable %s equal %s" % (k, _fmt(v)))
+        else:
+            lines.append("variable %s string %s" % (k, v))
+    _write(os.path.join(case, "DEM", "in.params"), "\n".join(lines) + "\n")
+
+
+def write_damping(case, p, writer):
+    """DEM/in.damping: eta of both contact pairs (damping(p)) and the line
+    the DEM log prints; returns damping(p)."""
+    eta_pp, eta_pw, how = damping(p)
+    _write(os.path.join(case, "DEM", "in.damping"),
+           "# damping of the contact pairs (granularpost.%s, granularpost.restitution)\n"
+           "# %s\nvariable etaPP equal %.17g\nvariable etaPW equal %.17g\n"
+           "print \"damping: %s\"\n" % (writer, how, eta_pp, eta_pw, how))
+    return eta_pp, eta_pw, how
+
+
 def prepare(case, values=None, schema=None):
     """Write the parameter-dependent files of a pipe case; returns values."""
     schema = schema or schema_path()
@@ -425,20 +448,10 @@ def prepare(case, values=None, schema=None):
            "object g; }\n// inclination %s deg (granularpost.pipecase)\n"
            "dimensions [0 1 -2 0 0 0 0];\nvalue (%.17g %.17g %.17g);\n"
            % (_fmt(p["inclination"]), gx, gy, gz))
-    params = ["# generated from caseParameters by granularpost.pipecase; do not edit"]
     # SPEC 7: one friction for both pairs unless a split run says otherwise
-    dem = dict(p, frictionWall=p.get("frictionWall", p["friction"]))
-    for k, v in sorted(dem.items()):
-        if isinstance(v, (int, float)):
-            params.append("variable %s equal %s" % (k, _fmt(v)))
-        else:
-            params.append("variable %s string %s" % (k, v))
-    _write(os.path.join(case, "DEM", "in.params"), "\n".join(params) + "\n")
-    eta_pp, eta_pw, how = damping(p)
-    _write(os.path.join(case, "DEM", "in.damping"),
-           "# damping of the contact pairs (granularpost.pipecase, granularpost.restitution)\n"
-           "# %s\nvariable etaPP equal %.17g\nvariable etaPW equal %.17g\n"
-           "print \"damping: %s\"\n" % (how, eta_pp, eta_pw, how))
+    write_dem_params(case, dict(p, frictionWall=p.get("frictionWall", p["friction"])),
+                     "pipecase")
+    write_damping(case, p, "pipecase")
     pos = packing(p)
     x0, x1, y0, y1, frac = packing_region(p)
     # one read_data, not a create_atoms a particle: LIGGGHTS prints a line

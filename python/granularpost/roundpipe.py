@@ -218,20 +218,10 @@ def prepare(case, values=None, schema=None):
                     "object g; }\n// inclination %s deg (granularpost.roundpipe)\n"
                     "dimensions [0 1 -2 0 0 0 0];\nvalue (%.17g %.17g %.17g);\n"
                     % (f(p["inclination"]), gx, gy, gz))
-    dem = dict(p, frictionWall=p.get("frictionWall", p["friction"]), pipeRadius=R)
-    params = ["# generated from caseParameters by granularpost.roundpipe; do not edit"]
-    for k, v in sorted(dem.items()):
-        if isinstance(v, (int, float)):
-            params.append("variable %s equal %s" % (k, f(v)))
-        else:
-            params.append("variable %s string %s" % (k, v))
-    pipecase._write(os.path.join(case, "DEM", "in.params"), "\n".join(params) + "\n")
-    eta_pp, eta_pw, how = pipecase.damping(p)
-    pipecase._write(os.path.join(case, "DEM", "in.damping"),
-                    "# damping of the contact pairs (granularpost.roundpipe, "
-                    "granularpost.restitution)\n# %s\nvariable etaPP equal %.17g\n"
-                    "variable etaPW equal %.17g\nprint \"damping: %s\"\n"
-                    % (how, eta_pp, eta_pw, how))
+    pipecase.write_dem_params(
+        case, dict(p, frictionWall=p.get("frictionWall", p["friction"]), pipeRadius=R),
+        "roundpipe")
+    pipecase.write_damping(case, p, "roundpipe")
     pos = packing(p)
     x0, x1, rc, frac = packing_region(p)
     d, rho = float(p["d"]), float(p["rhoP"])

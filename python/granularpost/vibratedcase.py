@@ -68,26 +68,14 @@ def base_stl(p):
 
 def prepare(case, schema=None):
     p = resolved(case, schema)
-    dem = ["# generated from caseParameters by granularpost.vibratedcase; do not edit"]
-    for k, v in sorted(p.items()):
-        if isinstance(v, (int, float)):
-            dem.append("variable %s equal %s" % (k, pipecase._fmt(v)))
-        else:
-            dem.append("variable %s string %s" % (k, v))
-    pipecase._write(os.path.join(case, "DEM", "in.params"), "\n".join(dem) + "\n")
+    pipecase.write_dem_params(case, p, "vibratedcase")
     foam = ["FoamFile { version 2.0; format ascii; class dictionary; object parameters; }",
             "// every parameter of this run, defaults filled in (written from caseParameters",
             "// and caseParameters.schema by granularpost.vibratedcase)"]
     foam += ["%-16s %s;" % (k, pipecase._fmt(v)) for k, v in sorted(p.items())
              if isinstance(v, (int, float))]
     pipecase._write(os.path.join(case, "system", "parameters"), "\n".join(foam) + "\n")
-    q = dict(p, dampingMode="perPair")
-    eta_pp, eta_pw, how = pipecase.damping(q)
-    pipecase._write(os.path.join(case, "DEM", "in.damping"),
-                    "# damping of the contact pairs (granularpost.vibratedcase, "
-                    "granularpost.restitution)\n# %s\nvariable etaPP equal %.17g\n"
-                    "variable etaPW equal %.17g\nprint \"damping: %s\"\n"
-                    % (how, eta_pp, eta_pw, how))
+    how = pipecase.write_damping(case, dict(p, dampingMode="perPair"), "vibratedcase")[2]
     pos = positions(p)
     d, y = float(p["d"]), 0.5 * float(p["thickness"])
     pipecase._write(os.path.join(case, "DEM", "data.positions"),
