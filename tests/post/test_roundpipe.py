@@ -5,10 +5,9 @@ another), the capacity check, and the files prepare writes."""
 import math
 import os
 import re
-import shutil
 
 from tests.post import _util
-from granularpost import parameters, roundpipe
+from granularpost import casecopy, parameters, roundpipe
 
 BASE = {"nParticles": 400, "d": 2.8e-3, "pipeDiameter": 0.04, "pipeLength": 0.1,
         "nCellsAcross": 10, "nCellsAxial": 25, "insertion": "uniform", "seed": 0,
@@ -82,8 +81,9 @@ class TestRoundPipe(_util.TmpDirCase):
 
     def test_prepare(self):
         case = os.path.join(self.tmp, "case")
-        shutil.copytree(os.path.join(_util.ROOT, "tutorials", "pneumaticConveying",
-                                     "pipe3D"), case)
+        # the template's tracked files only (not what a run left in the tree)
+        casecopy.copy_case(os.path.join(_util.ROOT, "tutorials", "pneumaticConveying",
+                                        "pipe3D"), case)
         with open(os.path.join(case, "caseParameters"), "w") as fh:
             fh.write("Ugas 14;\nnParticles 300;\npipeLength 0.1;\nnCellsAxial 25;\n"
                      "insertion uniform;\nwallLambda 1;\n")
