@@ -14,3 +14,9 @@ target_link_libraries(granularPlugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 
 add_executable(granularDEM src/main_dem.cpp)
 target_link_libraries(granularDEM PRIVATE granularPlugins)
+
+# bench/coupleCfdTraffic: the MPI traffic of LIGGGHTS' own couple/cfd data
+# exchange (doc/scaling.md); stock libliggghts only, no plugin styles
+add_executable(coupleCfdTraffic bench/coupleCfdTraffic.cpp)
+target_include_directories(coupleCfdTraffic PRIVATE ${LIGGGHTS_INCLUDE_DIR})
+target_link_libraries(coupleCfdTraffic PRIVATE ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
