@@ -788,9 +788,10 @@ void Foam::granular::granularCoupling::report() const
         << maxForceMismatch_ << endl;
     if (Pstream::parRun())
     {
-        // the 16 numbers a particle sent to the fluid and the 10 + index
-        // returned (returnRows below)
-        exchange_.reportTraffic(16 + 10 + 1);
+        // beside couple/cfd's arrays as CFDEMcoupling's standard exchange
+        // fills them: radius, x and v pulled, the drag pushed, 10 numbers
+        // a particle (measured: liggghts-plugins/bench/coupleCfdTraffic.sh)
+        exchange_.reportTraffic(10);
     }
     if (implicit_ && dragFollows_)
     {

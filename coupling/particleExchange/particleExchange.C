@@ -180,8 +180,9 @@ void Foam::granular::particleExchange::reportTraffic
     // couple/cfd: every property a global array of N rows on every rank,
     // summed by an allreduce (each rank sends and receives O(N))
     Info<< "    an array of the " << nGlobal << " particles on every rank ("
-        << rowWidth << " numbers a particle, LIGGGHTS couple/cfd's pattern) "
-        << "would be " << double(nGlobal)*rowWidth*sizeof(scalar)
+        << rowWidth << " numbers a particle, LIGGGHTS couple/cfd's arrays as "
+        << "CFDEMcoupling fills them) would be "
+        << double(nGlobal)*rowWidth*sizeof(scalar)
         << " bytes a rank and step" << endl;
 }
 
@@ -334,7 +335,15 @@ void Foam::granular::particleExchange::distribute
         for (label j = 0; 2*j + 1 < rec.size(); ++j)
         {
             const label i = rec[2*j];
-            if (owner_[i] < 0)
+            // Claimed twice (a centre within the hysteresis band of the
+            // cell it was in, across a cut): the rank that kept that cell
+            // wins, as the serial run keeps it; else the lowest rank. The
+            // lowest rank alone moved such a particle into the next cell,
+            // with that cell's porosity in its drag (4 ranks on the round
+            // pipe: the fluid velocity off by 2e-3 after 4 steps).
+            const bool kept =
+                local.cell[i] >= 0 && rec[2*j + 1] == local.cell[i];
+            if (owner_[i] < 0 || (kept && newHint_[i] != rec[2*j + 1]))
             {
                 owner_[i] = proci;
                 newHint_[i] = rec[2*j + 1];

@@ -309,6 +309,11 @@ def _round_pipe(p):
                    "region for d %g, pipeDiameter %g, pipeLength %g)"
                    % (p["nParticles"], cap, roundpipe.PACK_MAX, p["d"], p["pipeDiameter"],
                       p["pipeLength"]))
+    # nProcs slabs of whole cell sections along the axis (roundpipe.prepare)
+    if p.get("nProcs", 1) > p["nCellsAxial"]:
+        err.append("keyword nProcs value %d: more ranks than cells along the pipe (nCellsAxial "
+                   "%d; the fluid is decomposed along the axis, at least one cell section a "
+                   "rank); allowed: 1 to %d" % (p["nProcs"], p["nCellsAxial"], p["nCellsAxial"]))
     pav = p.get("pAverageFrom")
     if pav is not None and pav >= p["endTime"]:
         err.append("keyword pAverageFrom value %g: not inside the run (endTime %g s of gas flow); "

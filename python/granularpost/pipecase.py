@@ -24,16 +24,18 @@ that depends on them (nothing else writes gravity or damping):
 * ``0/U`` with plain values (the inlet: fixed, or the rampStart schedule), so
   ParaView's reader needs no expansion
 * ``system/decomposeParDict`` when nProcs > 1: the fluid cut into nProcs
-  slabs along the pipe axis (``simple``, n (nProcs 1 1)), the same slabs as
-  the DEM's ``processors ${nProcs} 1 1`` (DEM/in.liggghts), see
-  ``decompose_par_dict``; with nProcs 1 none (a stale one written here for
-  an earlier nProcs is removed)
+  slabs of whole cell columns along the pipe axis (``manual``, each cell's
+  rank in ``constant/cellDecomposition``, written by ``decompose`` once the
+  mesh's cell centres exist), nearly the DEM's ``processors ${nProcs} 1 1``
+  (DEM/in.liggghts), see ``decompose_par_dict``; with nProcs 1 none (a
+  stale one written here for an earlier nProcs is removed)
 
 ``check`` refuses, before anything runs, a decomposed run (nProcs > 1) of a
 DEM input using a fix that runs in serial only (``SERIAL_ONLY_FIXES``).
 
     python3 -m granularpost.pipecase CASE
     python3 -m granularpost.pipecase check CASE
+    python3 -m granularpost.pipecase decompose CASE   # constant/cellDecomposition
 """
 
 import math
@@ -381,24 +383,77 @@ def check_parallel(case, p):
 
 def decompose_par_dict(p):
     """system/decomposeParDict for nProcs > 1: nProcs slabs of whole cell
-    columns along the pipe axis (simple, n (nProcs 1 1)).
+    columns (slab) or sections (round pipe) along the pipe axis, each
+    cell's rank read from constant/cellDecomposition (``manual``, written
+    by ``cell_decomposition``).
 
     The coupling works with any pair of decompositions (each DEM rank sends
     a particle to every fluid rank whose cell box, widened by the halo,
-    holds it), but costs least when they coincide: the DEM's processors
-    nProcs 1 1 cuts its box into equal slabs along x, and so does simple
-    when nProcs divides nCellsX. Each rank's particles then go to its own
-    fluid rank, only those within a halo of a cut are copied to the
-    neighbour, and the fluid ranks' boxes do not overlap. scotch balances
-    cells as well but cuts a 250 x 10 strip along ragged lines whose boxes
-    overlap the neighbours' and the DEM slabs, so more particles travel and
-    are located twice."""
+    holds it; a particle's volume shares are completed over its copies),
+    but costs least when they coincide: the DEM's processors nProcs 1 1
+    cuts its box into equal slabs along x. simple cuts the cells sorted by
+    x into equal counts, so when nProcs does not divide the cells along the
+    pipe (250 on 4 ranks) a cut runs through a column or section, half of
+    its cells on each side; then the owner and the neighbour's copy of a
+    particle there split its volume by different rules (exact box shares
+    against sampled points), measured 0.03 in a cell's porosity against the
+    serial run on the round pipe at 4 ranks. Whole columns keep every cut a
+    plane of faces (at most half a cell from the DEM's cut), and the
+    parallel runs equal the serial one to round-off (tests/engine/
+    parallelPipe.sh). scotch balances cells as well but cuts a 250 x 10
+    strip along ragged lines whose boxes overlap the neighbours' and the
+    DEM slabs, so more particles travel and are located twice."""
     n = int(p["nProcs"])
     return ("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-            "// %s: %d slabs along the pipe axis (x), as the DEM's processors %d 1 1\n"
+            "// %s: %d slabs of whole cell columns along the pipe axis (x), each cell's rank in\n"
+            "// constant/cellDecomposition (granularpost.pipecase decompose), as the DEM's\n"
+            "// processors %d 1 1 within half a cell\n"
             "numberOfSubdomains %d;\n"
-            "method          simple;\n"
-            "coeffs          { n (%d 1 1); }\n" % (DECOMPOSE_MARK, n, n, n, n))
+            "method          manual;\n"
+            "manualCoeffs    { dataFile \"cellDecomposition\"; }\n" % (DECOMPOSE_MARK, n, n, n))
+
+
+def cell_ranks(xs, length, n_axial, n_procs):
+    """The rank of each cell from its centre's x: column (section)
+    s = floor(x n_axial / length) goes to rank floor(s n_procs / n_axial),
+    so every rank holds whole columns and rank k starts within half a
+    column of the DEM's cut k length / n_procs."""
+    out = []
+    for x in xs:
+        s = min(n_axial - 1, max(0, int(math.floor(x / length * n_axial))))
+        out.append(s * n_procs // n_axial)
+    return out
+
+
+def cell_decomposition(case, p=None):
+    """Write constant/cellDecomposition for nProcs > 1 from the case's cell
+    centres (0/C) and system/parameters (pipeLength, nCellsX or
+    nCellsAxial, nProcs); returns the cells per rank."""
+    from . import foamio
+    if p is None:
+        p = foamio.read_params(os.path.join(case, "system", "parameters"))
+    n_procs = int(p["nProcs"])
+    n_axial = int(p["nCellsAxial"] if "nCellsAxial" in p else p["nCellsX"])
+    if n_procs > n_axial:
+        raise ValueError("keyword nProcs value %d: more ranks than cells along the pipe (%d)"
+                         % (n_procs, n_axial))
+    cpath = os.path.join(case, "0", "C")
+    if not os.path.isfile(cpath):
+        raise ValueError("%s: no cell centres (postProcess -func writeCellCentres -time 0 "
+                         "first)" % cpath)
+    xs = [c[0] for c in foamio.read_internal(cpath)]
+    ranks = cell_ranks(xs, float(p["pipeLength"]), n_axial, n_procs)
+    counts = [0] * n_procs
+    for r in ranks:
+        counts[r] += 1
+    if min(counts) == 0:
+        raise ValueError("%s: a rank of %d would hold no cell" % (cpath, n_procs))
+    body = "\n".join(str(r) for r in ranks)
+    _write(os.path.join(case, "constant", "cellDecomposition"),
+           "FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n"
+           "// %s: each cell's rank, whole columns along x\n%d\n(\n%s\n)\n"
+           % (DECOMPOSE_MARK, len(ranks), body))
+    return counts
 
 
 def write_dem_params(case, values, writer):
@@ -488,6 +543,18 @@ def prepare(case, values=None, schema=None):
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "decompose":
+        # after the mesh and its cell centres, before decomposePar
+        case = argv[1] if len(argv) > 1 else "."
+        try:
+            counts = cell_decomposition(case)
+        except (OSError, ValueError, KeyError) as e:
+            sys.stderr.write("%s\n" % e)
+            return 2
+        print("%s: constant/cellDecomposition: %d ranks, whole columns along the pipe, "
+              "%s cells" % (os.path.basename(os.path.abspath(case)), len(counts),
+                            "/".join(str(c) for c in counts)))
+        return 0
     if argv and argv[0] == "check":
         # before anything runs: may this case run as its nProcs asks?
         case = argv[1] if len(argv) > 1 else "."

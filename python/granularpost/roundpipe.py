@@ -32,6 +32,7 @@ N = 0.16 x 0.64 x pi R^2 L / (pi d^3 / 6): 11195 for R 20 mm, L 1 m,
 d 2.8 mm (``particles_for_alpha``).
 
     python3 -m granularpost.roundpipe CASE
+    python3 -m granularpost.roundpipe check CASE   # may it run on nProcs ranks?
 """
 
 import math
@@ -246,11 +247,32 @@ def prepare(case, values=None, schema=None):
                                                            else 0)
                     + electrostatics(p))
     pipecase._write(os.path.join(case, "0", "U"), u_field(p))
+    # nProcs > 1: the slab family's cut, nProcs slabs of whole sections
+    # along x (simple splits the cells by x; every section has the same
+    # cells, so the cuts are planes when nProcs divides nCellsAxial), as
+    # the DEM's processors nProcs 1 1
+    dpd = os.path.join(case, "system", "decomposeParDict")
+    if int(p.get("nProcs", 1)) > 1:
+        pipecase._write(dpd, pipecase.decompose_par_dict(p))
+    elif os.path.isfile(dpd) and pipecase.DECOMPOSE_MARK in open(dpd).read():
+        os.remove(dpd)
     return p
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "check":
+        # before anything runs: may this case run as its nProcs asks?
+        case = argv[1] if len(argv) > 1 else "."
+        try:
+            values, errors = parameters.validate(os.path.join(case, "caseParameters"),
+                                                 schema_path())
+            errors = errors or pipecase.check_parallel(case, values)
+        except (OSError, ValueError, KeyError) as e:
+            errors = [str(e)]
+        for e in errors:
+            sys.stderr.write("%s\n" % e)
+        return 2 if errors else 0
     case = argv[0] if argv else "."
     try:
         p = prepare(case)

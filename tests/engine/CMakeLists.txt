@@ -179,9 +179,16 @@ add_test(NAME tutorial_parallelPipe
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe short)
 add_test(NAME tutorial_parallelPipe_horizontal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe_horizontal short horizontalPipe)
+# 4 ranks (oversubscribed on 2 cores: correctness, not speed): the round
+# pipe from a dispersed start, 250 sections (62/63 a rank, the fluid's cuts
+# inside the DEM's slabs), particles at every cut, over the wall polygon and
+# across the periodic ends (about 4 min)
+add_test(NAME tutorial_parallelPipe_roundPipe3D_np4
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallelPipe.sh ${GF_WORK}/tutorial_parallelPipe_roundPipe3D_np4 short roundPipe3D 4)
 add_test(NAME tutorial_restartRoundTrip_np2
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restartRoundTrip.sh ${GF_WORK}/tutorial_restart_np2 2)
-set_tests_properties(tutorial_parallelPipe tutorial_parallelPipe_horizontal tutorial_restartRoundTrip_np2
+set_tests_properties(tutorial_parallelPipe tutorial_parallelPipe_horizontal
+                     tutorial_parallelPipe_roundPipe3D_np4 tutorial_restartRoundTrip_np2
                      PROPERTIES LABELS tutorial TIMEOUT 1200 RUN_SERIAL TRUE
                      ENVIRONMENT "GF_ROOT=${GF_ROOT}")
 option(GF_LONG_TESTS "register the hours-long tests (label long)" OFF)

@@ -28,15 +28,20 @@
 # A third argument names another conveying tutorial (horizontalPipe: its
 # bed lies along the whole pipe, so particles sit on both DEM ranks, cross
 # the cut at x = L/2 and the periodic ends, and get halo copies on both
-# fluid ranks).
-# Usage: parallelPipe.sh WORKDIR [short|long] [verticalPipe|horizontalPipe]
+# fluid ranks; roundPipe3D: the 3-D round pipe, O-grid, 11 200 particles,
+# the same cuts along x), a fourth the ranks (default 2; more than the
+# machine's cores run oversubscribed, for correctness, not speed).
+# Usage: parallelPipe.sh WORKDIR [short|long] [verticalPipe|horizontalPipe|roundPipe3D] [nProcs]
 set -u
-work="$1"; kind="${2:-short}"; tut="${3:-verticalPipe}"
+work="$1"; kind="${2:-short}"; tut="${3:-verticalPipe}"; npar="${4:-2}"
 . "$GF_ROOT/etc/caseFunctions"
 rel=tutorials/pneumaticConveying/$tut
 rm -rf "$work"; mkdir -p "$work"
 if [ "$kind" = short ]; then
     set -- settleTime=0.02 endTime=0.02 writeInterval=0.01 pTolerance=1e-12 pRelTol=0 UTolerance=1e-12
+    # the round pipe from a dispersed start: particles on every rank, at
+    # every cut and across the periodic ends from the first step
+    [ "$tut" = roundPipe3D ] && set -- "$@" insertion=uniform
 else
     set -- settleTime=0.5 endTime=2.0 writeInterval=0.05
 fi
@@ -52,18 +57,18 @@ dump_modify     exact sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
 EOF
 }
 status=0
-for np in 1 2; do
+for np in 1 $npar; do
     prep "$work/np$np" $np "$@"
     t0=$(date +%s)
     (cd "$work/np$np" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1) || status=1
     echo "np$np: ./Allrun $(( $(date +%s) - t0 )) s wall: $(grep -E '^(PASS|FAIL)' "$work/np$np/log.Allrun")"
 done
-[ $status = 0 ] || { grep -h -A3 -E 'FAIL|failed|Error|ERROR' "$work"/np*/log.Allrun | head -30; echo "FAIL: parallelPipe $kind $tut (a run failed)"; exit 1; }
-"$GF_PYTHON" - "$work" "$kind" "$tut" <<'PY'
+[ $status = 0 ] || { grep -h -A3 -E 'FAIL|failed|Error|ERROR' "$work"/np*/log.Allrun | head -30; echo "FAIL: parallelPipe $kind $tut np$npar (a run failed)"; exit 1; }
+"$GF_PYTHON" - "$work" "$kind" "$tut" "$npar" <<'PY'
 import glob, math, os, re, sys
 from granularpost import foamio
-w, kind, tut = sys.argv[1], sys.argv[2], sys.argv[3]
-S, P = os.path.join(w, "np1"), os.path.join(w, "np2")
+w, kind, tut, npar = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+S, P = os.path.join(w, "np1"), os.path.join(w, "np%d" % npar)
 ok = True
 def check(cond, what):
     global ok
@@ -72,12 +77,25 @@ def check(cond, what):
 par = foamio.read_params(os.path.join(S, "system", "parameters"))
 d = par["d"]
 dpd = open(os.path.join(P, "system", "decomposeParDict")).read()
-check(re.search(r"numberOfSubdomains\s+2;", dpd) and re.search(r"method\s+simple;", dpd)
-      and re.search(r"n\s*\(2 1 1\)", dpd), "system/decomposeParDict: 2 slabs along the pipe (simple, n (2 1 1))")
-check(os.path.isdir(os.path.join(P, "processor1")) and not os.path.isdir(os.path.join(P, "processor2")),
-      "two processor directories")
+check(re.search(r"numberOfSubdomains\s+%d;" % npar, dpd) and re.search(r"method\s+manual;", dpd),
+      "system/decomposeParDict: %d subdomains, manual (constant/cellDecomposition)" % npar)
+# whole columns: every cell of a column (section) on one rank, the ranks in
+# order along x
+xs = [c[0] for c in foamio.read_internal(os.path.join(P, "0", "C"))]
+cd = open(os.path.join(P, "constant", "cellDecomposition")).read()
+ranks = [int(v) for v in cd[cd.index("(") + 1:cd.rindex(")")].split()]
+col = {}
+for x, r in zip(xs, ranks):
+    col.setdefault(round(x, 9), set()).add(r)
+order = [min(col[x]) for x in sorted(col)]
+check(len(ranks) == len(xs) and all(len(v) == 1 for v in col.values()) and order == sorted(order)
+      and set(ranks) == set(range(npar)),
+      "%d slabs of whole cell columns along the pipe (%d columns)" % (npar, len(col)))
+check(os.path.isdir(os.path.join(P, "processor%d" % (npar - 1)))
+      and not os.path.isdir(os.path.join(P, "processor%d" % npar)), "%d processor directories" % npar)
 lig = open(os.path.join(P, "log.liggghts")).read()
-check(re.search(r"2 by 1 by 1 MPI processor grid", lig) is not None, "LIGGGHTS on a 2 by 1 by 1 processor grid")
+check(re.search(r"%d by 1 by 1 MPI processor grid" % npar, lig) is not None,
+      "LIGGGHTS on a %d by 1 by 1 processor grid" % npar)
 check(not os.path.exists(os.path.join(S, "system", "decomposeParDict")) and not glob.glob(os.path.join(S, "processor*")),
       "the serial run has no decomposition")
 times = lambda c: sorted((t for t in os.listdir(c) if re.match(r"^[0-9.eE+-]+$", t) and t != "0"), key=float)
@@ -147,10 +165,10 @@ if kind == "short":
                 dev = max(abs(a - b) for a, b in zip(fa, fb)) / scale if len(fa) == len(fb) else float("inf")
                 check(dev <= 1e-9, "t_gas %s s: %s within 1e-9 of its largest magnitude (%.3e)" % (tn, name, dev))
     xs = [r[0] for r in dump(S, steps(S)[-1])[1].values()]
-    print("    particles at x %.4f .. %.4f m (the ranks' cut at x = %g m, and x = 0 = L periodic)"
-          % (min(xs), max(xs), par["pipeLength"] / 2))
-    print("parallelPipe short: max position difference serial vs 2 ranks at t_gas %s"
-          % ", ".join(summary))
+    print("    particles at x %.4f .. %.4f m (the DEM ranks' cuts at x = %s m, and x = 0 = L periodic)"
+          % (min(xs), max(xs), ", ".join("%g" % (k * par["pipeLength"] / npar) for k in range(1, npar))))
+    print("parallelPipe short: max position difference serial vs %d ranks at t_gas %s"
+          % (npar, ", ".join(summary)))
 else:
     end = par["endTime"]
     res = []
@@ -167,10 +185,10 @@ else:
         res.append((m, sd / math.sqrt(nb), n))
     (ms, es, n1), (mp, ep, n2) = res
     se = math.hypot(es, ep)
-    print("    mean solids flow rate over t = %g..%g s: serial %.5f +- %.5f kg/s (%d dumps), 2 ranks "
-          "%.5f +- %.5f kg/s (%d); difference %.5f, 3 SE %.5f" % (end / 2, end, ms, es, n1, mp, ep, n2,
+    print("    mean solids flow rate over t = %g..%g s: serial %.5f +- %.5f kg/s (%d dumps), %d ranks "
+          "%.5f +- %.5f kg/s (%d); difference %.5f, 3 SE %.5f" % (end / 2, end, ms, es, n1, npar, mp, ep, n2,
                                                                  abs(ms - mp), 3 * se))
     check(abs(ms - mp) <= 3 * se, "flow rates within 3 combined standard errors")
-print(("PASS: parallelPipe %s %s" if ok else "FAIL: parallelPipe %s %s") % (kind, tut))
+print(("PASS: parallelPipe %s %s np%d" if ok else "FAIL: parallelPipe %s %s np%d") % (kind, tut, npar))
 sys.exit(0 if ok else 1)
 PY

@@ -400,8 +400,25 @@ class TestParallelRefusals(_util.TmpDirCase):
         values["nProcs"] = 3
         txt = pipecase.decompose_par_dict(values)
         self.assertIn("numberOfSubdomains 3;", txt)
-        self.assertIn("method          simple;", txt)
-        self.assertIn("n (3 1 1)", txt)
+        self.assertIn("method          manual;", txt)
+        self.assertIn('dataFile "cellDecomposition";', txt)
+
+    def test_cell_ranks_whole_columns(self):
+        """250 columns on 4 ranks: whole columns, 63/62/63/62, each rank's
+        first column within half a column of the DEM's equal cut"""
+        from granularpost import pipecase
+        nx, L = 250, 1.0
+        # two cells per column, centres at (i + 1/2) L / nx
+        xs = [(i + 0.5) * L / nx for i in range(nx) for _ in range(2)]
+        ranks = pipecase.cell_ranks(xs, L, nx, 4)
+        self.assertEqual([ranks.count(k) // 2 for k in range(4)], [63, 62, 63, 62])
+        for i in range(nx):
+            self.assertEqual(ranks[2 * i], ranks[2 * i + 1])  # a column is never cut
+        self.assertEqual(sorted(ranks), ranks)  # slabs in order along x
+        for k in range(1, 4):
+            first = ranks.index(k) // 2
+            self.assertLessEqual(abs(first * L / nx - k * L / 4), 0.5 * L / nx + 1e-12)
+        self.assertEqual(pipecase.cell_ranks(xs, L, nx, 1), [0] * len(xs))
 
 
 class TestPostprocessReadsCase(_util.TmpDirCase):

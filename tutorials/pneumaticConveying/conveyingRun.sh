@@ -38,6 +38,7 @@ complete)
     # for the post-processing tools: cell centres
     [ -f 0/C ] || gfRun postProcess -func writeCellCentres -time 0 >/dev/null
     if [ "$np" -gt 1 ] && [ ! -d processor0 ]; then
+        "$GF_PYTHON" -m granularpost.pipecase decompose . || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
         gfRun -overwrite decomposePar || { gfVerdict 1 "${PWD##*/} (run failed)"; exit 1; }
     fi
     gfSolverSegment "$endT" "$dtF" voidFractionPimpleFoam; src=$?

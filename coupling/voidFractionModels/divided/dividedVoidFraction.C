@@ -90,7 +90,10 @@ void Foam::granular::voidFractionModels::divided::addShares
     const label k
 ) const
 {
-    const scalar share = 1.0/offsets_.size();
+    if (k == 0)
+    {
+        rule_.setSize(parcels.size());
+    }
     const scalar r = parcels.r[k];
     const label home = parcels.cell[k];
     if (!reported_ && k + 1 == parcels.x.size())
@@ -110,6 +113,7 @@ void Foam::granular::voidFractionModels::divided::addShares
     {
         // the whole sphere in its own box cell: every sample is there
         addShare(k, home, 1.0);
+        rule_[k] = wholeInHome;
         return;
     }
     const bool exact = exact_ && exactShares(parcels, k);
@@ -119,8 +123,24 @@ void Foam::granular::voidFractionModels::divided::addShares
     }
     if (exact)
     {
+        rule_[k] = exactRule;
         return;
     }
+    rule_[k] = sampledRule;
+    sampledShares(parcels, exchange, k);
+}
+
+
+void Foam::granular::voidFractionModels::divided::sampledShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange,
+    const label k
+) const
+{
+    const scalar share = 1.0/offsets_.size();
+    const scalar r = parcels.r[k];
+    const label home = parcels.cell[k];
     label hint = home;
     for (const vector& o : offsets_)
     {
@@ -177,6 +197,74 @@ void Foam::granular::voidFractionModels::divided::addShares
         }
         addShare(k, c, share);
     }
+}
+
+
+void Foam::granular::voidFractionModels::divided::agreeShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange
+) const
+{
+    // Each rank chooses from the cells it holds, the serial run from all of
+    // a sphere's cells: it samples a sphere when any of them is not a box
+    // (the round pipe's inner block against its outer blocks) or when the
+    // exact volumes miss or exceed the sphere's by more than 1e-9 (the
+    // overlap quadrature's error near a corner), and scales the exact ones
+    // to sum to one otherwise. A sphere over a cut got exact shares on one
+    // side and sampled ones on the other, or exact ones the serial run
+    // rejects (0.02 in a cell's porosity at the first step on 4 ranks).
+    // With the copies' flags and sums, every copy follows the serial rule.
+    vectorField s(parcels.size(), Zero);
+    forAll(s, k)
+    {
+        s[k].x() = rule_[k] == sampledRule ? 1 : 0;
+        for (label i = shareStart_[k]; i < shareStart_[k + 1]; ++i)
+        {
+            s[k].y() += shareWeight_[i];
+        }
+    }
+    exchange.sumOverCopies(parcels, s);
+    boolList redo(parcels.size(), false);
+    label nRedo = 0;
+    forAll(s, k)
+    {
+        if (rule_[k] != exactRule) continue;
+        if (s[k].x() > 0 || mag(1 - s[k].y()) > 1e-9)
+        {
+            redo[k] = true;
+            ++nRedo;
+        }
+        else if (s[k].y() > 0)
+        {
+            for (label i = shareStart_[k]; i < shareStart_[k + 1]; ++i)
+            {
+                shareWeight_[i] /= s[k].y();
+            }
+        }
+    }
+    if (nRedo == 0) return;
+    const labelList start(shareStart_);
+    const labelList cells(shareCell_);
+    const scalarList weights(shareWeight_);
+    shareCell_.clear();
+    shareWeight_.clear();
+    forAll(parcels.x, k)
+    {
+        shareStart_[k] = shareCell_.size();
+        if (redo[k])
+        {
+            rule_[k] = sampledRule;
+            sampledShares(parcels, exchange, k);
+            continue;
+        }
+        for (label i = start[k]; i < start[k + 1]; ++i)
+        {
+            shareCell_.append(cells[i]);
+            shareWeight_.append(weights[i]);
+        }
+    }
+    shareStart_[parcels.size()] = shareCell_.size();
 }
 
 

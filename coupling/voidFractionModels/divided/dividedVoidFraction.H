@@ -81,6 +81,26 @@ class divided : public voidFractionModel
     //  cell nearest its centre and deposits only its local cells' shares.
     bool exactShares(const granularParcels& parcels, const label k) const;
 
+    //- Which rule gave each parcel's shares in the last update
+    enum shareRule : char { wholeInHome, exactRule, sampledRule };
+    mutable DynamicList<char> rule_;
+
+    //- The sampled points' shares of parcel k
+    void sampledShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange,
+        const label k
+    ) const;
+
+    //- A particle split between ranks gets one rule on all of them: when
+    //  any copy had to sample, the copies that took exact shares sample too
+    void agreeShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange
+    ) const override;
+
     bool inCell(const point& p, const label celli) const
     {
         return boxCell_[celli]

@@ -79,6 +79,11 @@ Foam::label Foam::granular::voidFractionModel::update
         addShares(parcels, exchange, k);
     }
     shareStart_[parcels.size()] = shareCell_.size();
+    if (Pstream::parRun() && spreadsDrag())
+    {
+        agreeShares(parcels, exchange);
+        completeShares(parcels, exchange);
+    }
 
     scalarField Vs(mesh_.nCells(), 0);
     addSolidVolume(parcels, exchange, Vs);
@@ -134,6 +139,81 @@ void Foam::granular::voidFractionModel::atParticles
         const label c = parcels.cell[k];
         fp[k] = parcels.owned[k] && c >= 0 ? g()[c] : vector::zero;
     }
+}
+
+
+void Foam::granular::voidFractionModel::completeShares
+(
+    const granularParcels& parcels,
+    const particleExchange& exchange
+) const
+{
+    // A rank leaves a sample point it finds in none of its cells to the
+    // rank whose box holds it; when the point lies outside the mesh (a
+    // sphere over the round pipe's polygonal wall, next to a cut between
+    // ranks) no rank's cell holds it and its volume was lost, with the drag
+    // read and given through it (4 ranks on the round pipe: 5e-5 of the
+    // solid volume, a 9e-7 drag mismatch). The copies' sums tell the owner
+    // what is missing; it goes where the serial run puts a point past the
+    // mesh, the centre's cell.
+    scalarField total(parcels.size(), 0);
+    forAll(parcels.x, k)
+    {
+        for (label i = shareStart_[k]; i < shareStart_[k + 1]; ++i)
+        {
+            total[k] += shareWeight_[i];
+        }
+    }
+    exchange.sumOverCopies(parcels, total);
+
+    // most owners hold an entry for their centre's cell: add to it; the
+    // store is rebuilt only when one does not
+    labelList insert(parcels.size(), 0);
+    label nInsert = 0;
+    forAll(parcels.x, k)
+    {
+        const label c = parcels.cell[k];
+        const scalar missing = 1 - total[k];
+        if (!parcels.owned[k] || c < 0 || missing == 0) continue;
+        bool done = false;
+        for (label i = shareStart_[k]; i < shareStart_[k + 1]; ++i)
+        {
+            if (shareCell_[i] == c)
+            {
+                shareWeight_[i] = max(shareWeight_[i] + missing, scalar(0));
+                done = true;
+                break;
+            }
+        }
+        if (!done && missing > 0)
+        {
+            insert[k] = 1;
+            ++nInsert;
+        }
+    }
+    if (nInsert == 0) return;
+    DynamicList<label> cells(shareCell_.size() + nInsert);
+    DynamicList<scalar> weights(shareCell_.size() + nInsert);
+    label begin = 0;
+    forAll(parcels.x, k)
+    {
+        const label end = shareStart_[k + 1];
+        shareStart_[k] = cells.size();
+        for (label i = begin; i < end; ++i)
+        {
+            cells.append(shareCell_[i]);
+            weights.append(shareWeight_[i]);
+        }
+        if (insert[k])
+        {
+            cells.append(parcels.cell[k]);
+            weights.append(1 - total[k]);
+        }
+        begin = end;
+    }
+    shareStart_[parcels.size()] = cells.size();
+    shareCell_.transfer(cells);
+    shareWeight_.transfer(weights);
 }
 
 

@@ -66,6 +66,25 @@ protected:
         const label k
     ) const;
 
+    //- In a decomposed run, before completeShares: a model whose rule for
+    //  a particle's shares depends on the cells a rank sees makes its
+    //  copies agree (divided: exact or sampled). Default: nothing.
+    virtual void agreeShares
+    (
+        const granularParcels&,
+        const particleExchange&
+    ) const
+    {}
+
+    //- In a decomposed run, the owner of each particle puts into its
+    //  centre's cell what its copies' shares, summed over the ranks, miss
+    //  of one (see the .C), so that every particle's shares sum to one
+    void completeShares
+    (
+        const granularParcels& parcels,
+        const particleExchange& exchange
+    ) const;
+
     //- Add w to parcel k's share of cell c (a new entry if it has none)
     void addShare(const label k, const label c, const scalar w) const
     {
