@@ -17,7 +17,9 @@
 # average is printed).
 # Usage: tests/bench/scaling3D.sh [workdir] [ranks ...]   (default 1 2 4 8)
 #   GF_SCALING_WINDOW="settleTime endTime" (default "0.01 0.01"),
-#   GF_SCALING_DOUBLE=0 skips the second series.
+#   GF_SCALING_CELLS=N cells along the 1 m pipe (default 250; 2N for the
+#   2 m one), GF_SCALING_DOUBLE=0 skips the second series, GF_SCALING_REPORT=1 runs
+#   nothing and reports the runs already in workdir.
 cd "$(dirname "${BASH_SOURCE[0]}")/../.." || exit 1
 . etc/bashrc
 . etc/caseFunctions
@@ -25,29 +27,34 @@ work="${1:-$GF_ROOT/build/bench/scaling3D}"
 shift 2>/dev/null
 ranks="${*:-1 2 4 8}"
 read -r settle tend <<<"${GF_SCALING_WINDOW:-0.01 0.01}"
+# cells along the 1 m pipe (the tutorial's 250; 256 makes every cut of 2,
+# 4 and 8 ranks a DEM cut too, so no particle's centre lies in another
+# rank's cells: f = 0 in doc/scaling.md's model)
+cells="${GF_SCALING_CELLS:-250}"
 mkdir -p "$work"
 run() { # name nProcs caseParameters edits...
-    local dir="$work/$1" np="$2"
+    local name="$1" dir="$work/$1" np="$2"
     shift 2
     rm -rf "$dir"
     gfCopyCase tutorials/pneumaticConveying/roundPipe3D "$dir" >/dev/null || return 1
     # a dispersed start (no 0.3 s settling column): the same state for every
     # rank count, particles on every rank from the first step
     gfSetParams "$dir/caseParameters" insertion=uniform settleTime="$settle" endTime="$tend" \
-        writeInterval="$tend" "$@"
+        writeInterval="$tend" nCellsAxial="$cells" "$@"
     [ "$np" = 1 ] || gfSetParams "$dir/caseParameters" nProcs="$np"
     cat >>"$dir/DEM/in.liggghts" <<'EOF'
 variable        exactEvery equal round(${writeInterval}/${dtDem})
 dump            exact all custom ${exactEvery} DEM/post/exact.*.txt id x y z vx vy vz
 dump_modify     exact sort id format "%d %.17g %.17g %.17g %.17g %.17g %.17g"
 EOF
-    echo "$1: $np rank(s), load average $(cut -d' ' -f1-3 /proc/loadavg)" >"$dir/bench.load"
+    echo "$name: $np rank(s), load average $(cut -d' ' -f1-3 /proc/loadavg)" >"$dir/bench.load"
     (cd "$dir" && GF_RENDER=0 ./Allrun >log.Allrun 2>&1)
-    echo "$1: $(grep -E '^(PASS|FAIL)' "$dir/log.Allrun")"
+    echo "$name: $(grep -E '^(PASS|FAIL)' "$dir/log.Allrun")"
 }
 names=""
+report=${GF_SCALING_REPORT:-0}
 for n in $ranks; do
-    run "np$n" "$n"
+    [ "$report" = 1 ] || run "np$n" "$n"
     names="$names np$n"
 done
 if [ "${GF_SCALING_DOUBLE:-1}" = 1 ]; then
@@ -57,7 +64,7 @@ if [ "${GF_SCALING_DOUBLE:-1}" = 1 ]; then
     for n in $ranks; do
         [ "$n" -ge 2 ] || continue
         [ $((2 * n)) -le 8 ] || continue
-        run "long_np$((2 * n))" $((2 * n)) pipeLength=2 nCellsAxial=500 nParticles=22400
+        [ "$report" = 1 ] || run "long_np$((2 * n))" $((2 * n)) pipeLength=2 nCellsAxial=$((2 * cells)) nParticles=22400
         names="$names long_np$((2 * n))"
     done
 fi
