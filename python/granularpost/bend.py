@@ -27,6 +27,13 @@ counted (fix breakage/ghadiri's outlet) and breakage is active.
 * ``check`` prints PASS/FAIL on the scene's checks; ``post`` writes results/
   (W'(t), event counts, impact velocities, final sizes, the fit of D with
   its residuals, metrics.json).
+* Fines: pieces below the cut dCut are not kept in the DEM but counted
+  (breakage's fines tally, part of the mass balance and of W'). The
+  scene's default cut, 2 mm, is above every chip and fragment the scene's
+  speeds produce (SPEC's soft spring cannot hold them against the closed
+  top, doc/physics.md 7 E): only the shrinking mothers stay in the DEM, and
+  the final size distribution adds the fines by size from the event log
+  (fines_pieces, size_distribution).
 
 W'(t), the weight fraction attrited (the suite's choice, doc/physics.md 7 E):
 the mass broken off the original particles (the atoms present at the bend)
@@ -56,6 +63,7 @@ from . import parameters, pipecase
 SCHEMA = "caseParameters.schema"
 MASS_TOL = 1e-12     # relative mass balance
 MONO_TOL = 1e-12     # W' may not fall by more than this (round-off of the sums)
+FINES_LOG_TOL = 1e-9  # the event log's fines (12 digits a row) against breakage's tally
 # a particle in front of the opening leaves when its centre is within
 # OUTLET_REACH d0/2 of the wall plane: before any particle (none is larger
 # than d0) touches the DEM wall there
@@ -205,11 +213,14 @@ def hooke_moduli(p):
 
 
 def stability(p):
-    """(contact time / DEM step, the smallest piece's diameter, its mass)
+    """(contact time / DEM step, the smallest body's diameter, its mass)
     after the bend for the stiffest-to-lightest contact there, a pair of
-    pieces of the fines cut dCut (1e-4 m when dCut is 0), under model
-    hooke: t_c = pi sqrt(m*/k)."""
-    d = float(p["dCut"]) or 1e-4
+    the smallest bodies, under model hooke: t_c = pi sqrt(m*/k). The
+    smallest body is a piece of the fines cut dCut (1e-4 m when dCut is
+    0); with a cut above half the initial diameter d (no piece is kept
+    below it, only the shrinking mothers), a mother shrunk to d/2 (seven
+    eighths of its mass broken off)."""
+    d = min(float(p["dCut"]) or 1e-4, float(p["d"]) / 2)
     m = float(p["rhoP"]) * math.pi * d ** 3 / 6
     _, _, ypp, _ = hooke_moduli(p)
     k = hooke_k(d / 4, m / 2, ypp)
@@ -241,7 +252,8 @@ def prepare(case):
     ratio, dmin, _ = stability(values)
     if ratio < STEPS_PER_CONTACT:
         raise ValueError("keyword nDemBend value %d: the DEM step after the bend, dtFluid/nDemBend "
-                         "= %g s, resolves the contact of two pieces of d = %g m (the fines cut) "
+                         "= %g s, resolves the contact of two bodies of d = %g m (the fines cut, "
+                         "or d/2) "
                          "with %.3g steps, fewer than %d: raise nDemBend to at least %d (or dCut)"
                          % (int(values["nDemBend"]), float(values["dtFluid"]) /
                             int(values["nDemBend"]), dmin, ratio, STEPS_PER_CONTACT,
@@ -360,6 +372,61 @@ def events(case):
     return out
 
 
+def _sphere_d(mass, rho):
+    return (6.0 * mass / (math.pi * rho)) ** (1.0 / 3.0)
+
+
+def fines_pieces(ev, rho):
+    """The fines of the logged events as (diameter, mass) pieces, from the
+    event log's sizes (fix breakage/ghadiri, gf_laws.h ghadiriBreak):
+    chipping with its chip below the cut, one sphere of the fines' mass
+    (the chip d_s); fragmentation with every fragment below the cut
+    (n_pieces 0), floor((d0/d_s)^3) fragments of d_s and a remainder with
+    the rest of the fines' mass; fragmentation whose remainder alone is
+    below the cut, that remainder. The pieces' masses add up to the logged
+    fines mass of each event (the remainder takes the difference)."""
+    out = []
+    for e in ev:
+        f = e["fines"]
+        if e["mechanism"] not in ("chipping", "fragmentation") or f <= 0.0:
+            continue
+        if e["mechanism"] == "fragmentation" and int(e["nPieces"]) == 0 and e["ds"] > 0:
+            n = int(math.floor((e["d0"] / e["ds"]) ** 3 * (1 + 1e-12)))
+            mf = rho * math.pi * e["ds"] ** 3 / 6.0
+            n = max(0, min(n, int(math.floor(f / mf * (1 + 1e-12)))))
+            out.extend([(e["ds"], mf)] * n)
+            rest = f - n * mf
+            if rest > 1e-12 * f:
+                out.append((_sphere_d(rest, rho), rest))
+        else:
+            out.append((_sphere_d(f, rho), f))
+    return out
+
+
+SIZE_EDGES = [0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 1.0 + 1e-9]
+
+
+def size_distribution(d0, particles, fines, edges=SIZE_EDGES):
+    """Rows (xLow, xHigh, count, massFraction, countDEM, countFines,
+    massFractionFines) of x = d/d0 for the particles in the DEM and the
+    fines, each a list of (diameter, mass); mass fractions of the total
+    mass of both."""
+    n = len(edges) - 1
+    cnt, cf, mass, mfin = [0] * n, [0] * n, [0.0] * n, [0.0] * n
+    for fine, body in [(False, b) for b in particles] + [(True, b) for b in fines]:
+        x = body[0] / d0
+        for k in range(n):
+            if edges[k] <= x < edges[k + 1]:
+                (cf if fine else cnt)[k] += 1
+                mass[k] += body[1]
+                if fine:
+                    mfin[k] += body[1]
+                break
+    mt = sum(b[1] for b in particles) + sum(b[1] for b in fines) or 1.0
+    return [[a, min(b, 1.0), c + q, m / mt, c, q, mf / mt]
+            for a, b, c, q, m, mf in zip(edges, edges[1:], cnt, cf, mass, mfin)]
+
+
 def series(p, rows):
     """Time since the bend and W' columns of the tallies."""
     dt, s_bend, _ = steps(p)
@@ -459,6 +526,13 @@ def check(case):
             "counts (%d samples differ); at the last: log %s, counts %s; %d rows in all"
             % (len(rows), bad_rows, " ".join("%s %d" % kv for kv in n_log.items()),
                " ".join("%s %d" % kv for kv in want_ev.items()), len(ev)))
+    # the fines' sizes come from the log (size_distribution.csv): its fines
+    # mass must be breakage's tally (the log prints 12 digits)
+    f_log = sum(e["fines"] for e in ev if e["step"] <= last["step"])
+    n_fp = len(fines_pieces([e for e in ev if e["step"] <= last["step"]], float(par["rhoP"])))
+    verdict(abs(f_log - last["fines"]) <= FINES_LOG_TOL * max(last["fines"], 1e-300),
+            "fines in the event log: %.10g kg in %d pieces against breakage's tally %.10g kg "
+            "(tolerance %g relative)" % (f_log, n_fp, last["fines"], FINES_LOG_TOL))
     drops = [b["W"] - a["W"] for a, b in zip(ser, ser[1:])]
     worst = min(drops) if drops else 0.0
     verdict(worst >= -MONO_TOL, "W'(t) monotone non-decreasing: largest fall %.2e "
@@ -538,7 +612,8 @@ def _hist(values, edges):
 def post(case, python=sys.executable):
     """results/: bend_series.csv (W'(t), counts, outlet, mass balance),
     attrition_W.csv (the fit's input), impact_velocity.csv (events' v_s),
-    size_distribution.csv (the last dump), attrition_fit.json and
+    size_distribution.csv (the last dump and the logged fines),
+    attrition_fit.json and
     metrics.json."""
     from . import csvio, foamio, metrics
     par = foamio.read_params(os.path.join(case, "system", "parameters"))
@@ -590,24 +665,24 @@ def post(case, python=sys.executable):
     import checkConveying as cc
     f = cc.last_dump(case)
     d0 = float(par["d"])
-    sizes = [2 * r[8] for r in _dump_rows(f)] if f else []
-    masses = [r[9] for r in _dump_rows(f)] if f else []
-    xe = [0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 1.0 + 1e-9]
-    cnt = [0] * (len(xe) - 1)
-    mass = [0.0] * (len(xe) - 1)
-    for s, m in zip(sizes, masses):
-        for k in range(len(xe) - 1):
-            if xe[k] <= s / d0 < xe[k + 1]:
-                cnt[k] += 1
-                mass[k] += m
-                break
-    mt = sum(masses) or 1.0
+    dem = [(2 * r[8], r[9]) for r in _dump_rows(f)] if f else []
+    # the fines (pieces below dCut, not kept in the DEM) by size from the
+    # event log, up to the last dump's step
+    s_dump = int(re.findall(r"dump\.(\d+)\.txt", f)[0]) if f else None
+    fines = fines_pieces([e for e in events(case) if s_dump is None or e["step"] <= s_dump],
+                         float(par["rhoP"]))
     csvio.write_csv(os.path.join(res, "size_distribution.csv"),
-                    ["xLow", "xHigh", "count", "massFraction"],
-                    [[a, min(b, 1.0), c, m / mt] for a, b, c, m in zip(xe, xe[1:], cnt, mass)],
-                    header_comment="sizes x = d/d0 of the particles in the pipe at the end (%s)"
-                                   % (os.path.basename(f) if f else "no dump"),
-                    units={"xLow": "-", "xHigh": "-", "count": "-", "massFraction": "-"},
+                    ["xLow", "xHigh", "count", "massFraction", "countDEM", "countFines",
+                     "massFractionFines"],
+                    size_distribution(d0, dem, fines),
+                    header_comment="sizes x = d/d0 at the end: the particles in the pipe (%s, "
+                                   "countDEM) and the fines below dCut %g m from the event log "
+                                   "(countFines, %d pieces, %.6g kg);\nmass fractions of both "
+                                   "together" % (os.path.basename(f) if f else "no dump",
+                                                 float(par["dCut"]), len(fines),
+                                                 sum(b[1] for b in fines)),
+                    units={"xLow": "-", "xHigh": "-", "count": "-", "massFraction": "-",
+                           "countDEM": "-", "countFines": "-", "massFractionFines": "-"},
                     formatter=lambda v: csvio.fmt(v, 8))
     last = ser[-1] if ser else {}
     g = geometry(par)

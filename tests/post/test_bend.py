@@ -172,6 +172,69 @@ class Stability(unittest.TestCase):
         r10, _, _ = bend.stability(dict(BASE, nDemBend=10))
         self.assertLess(r10, 1.0)
 
+    def test_the_default_cut_allows_the_periodic_step_down_to_half_size_mothers(self):
+        # dCut 2 mm: no piece is kept, the smallest body is a mother shrunk
+        # to d/2; the default nDemBend 15 resolves a pair of them
+        ratio, dmin, _ = bend.stability(dict(BASE, dCut=2e-3, nDemBend=15))
+        self.assertAlmostEqual(dmin, 1.4e-3)
+        self.assertGreaterEqual(ratio, bend.STEPS_PER_CONTACT)
+        ratio, dmin, _ = bend.stability(dict(BASE, dCut=1e-3, nDemBend=15))
+        self.assertAlmostEqual(dmin, 1e-3)
+        self.assertGreaterEqual(ratio, bend.STEPS_PER_CONTACT)
+        r, _, _ = bend.stability(dict(BASE, dCut=1e-4, nDemBend=15))
+        self.assertLess(r, bend.STEPS_PER_CONTACT)
+
+    def test_fines_pieces_from_the_event_log_add_up_to_its_fines(self):
+        rho, d0 = 1123.0, 2.8e-3
+
+        def m(d):
+            return rho * math.pi * d ** 3 / 6
+
+        def ev(mech, d0, ds, npieces, fines, vs=10.0):
+            return {"mechanism": mech, "d0": d0, "ds": ds, "nPieces": npieces,
+                    "fines": fines, "vs": vs, "step": 1}
+        # a chip below the cut (eq. 13 at 10 m/s: 1.11 mm)
+        ds = (2e-4 * rho * 100 * d0 ** 4) ** (1 / 3)
+        chip = ev("chipping", d0, ds, 0, m(ds))
+        # a fragmentation all below the cut (eq. 14 at 15 m/s: 1.05 mm): the
+        # mother leaves as fines, floor((d0/ds)^3) fragments and a remainder
+        df = d0 * math.sqrt(2e-4 * rho * 225 * d0)
+        frag = ev("fragmentation", 2.5e-3, df, 0, m(2.5e-3), vs=15.0)
+        # a kept fragmentation whose remainder alone is fines
+        rem = ev("fragmentation", d0, 2.1e-3, 2, m(0.9e-3), vs=30.0)
+        kept = ev("chipping", d0, 2.2e-3, 1, 0.0)
+        drop = {"mechanism": "dropped", "d0": d0, "ds": 0, "nPieces": 0, "fines": 0,
+                "vs": 5.0, "step": 1}
+        pcs = bend.fines_pieces([chip, frag, rem, kept, drop], rho)
+        n_frag = int((2.5e-3 / df) ** 3)
+        self.assertEqual(len(pcs), 1 + n_frag + 1 + 1)
+        self.assertAlmostEqual(pcs[0][0], ds, delta=1e-12)
+        self.assertTrue(all(abs(p[0] - df) < 1e-15 for p in pcs[1:1 + n_frag]))
+        self.assertLess(pcs[1 + n_frag][0], df)
+        self.assertAlmostEqual(pcs[-1][0], 0.9e-3, delta=1e-12)
+        total = chip["fines"] + frag["fines"] + rem["fines"]
+        self.assertAlmostEqual(sum(p[1] for p in pcs), total, delta=1e-14 * total)
+
+    def test_size_distribution_holds_the_particles_and_the_fines(self):
+        d0 = 2.8e-3
+        dem = [(2.8e-3, 4.0), (2.7e-3, 3.0), (1.4e-3, 1.0)]
+        fines = [(1.1e-3, 1.5), (0.7e-3, 0.5)]
+        rows = bend.size_distribution(d0, dem, fines)
+        self.assertEqual(len(rows), len(bend.SIZE_EDGES) - 1)
+        self.assertEqual(sum(r[2] for r in rows), 5)
+        self.assertEqual(sum(r[4] for r in rows), 3)
+        self.assertEqual(sum(r[5] for r in rows), 2)
+        self.assertAlmostEqual(sum(r[3] for r in rows), 1.0)
+        self.assertAlmostEqual(sum(r[6] for r in rows), 2.0 / 10.0)
+        # x = 1 (the initial size) falls in the last bin, 0.25 and 0.39 in theirs
+        self.assertEqual(rows[-1][4], 1)
+        b = [r for r in rows if r[0] <= 1.1e-3 / d0 < r[1]][0]
+        self.assertEqual((b[4], b[5]), (0, 1))
+        self.assertAlmostEqual(b[6], 0.15)
+        self.assertEqual(bend.size_distribution(d0, [], []), [[a, min(b, 1.0), 0, 0.0, 0, 0, 0.0]
+                                                             for a, b in zip(bend.SIZE_EDGES,
+                                                                             bend.SIZE_EDGES[1:])])
+
 
 if __name__ == "__main__":
     unittest.main()
