@@ -192,3 +192,43 @@ def batches_for(n, tau, max_batches=20, min_batches=4):
     if not math.isfinite(tau) or tau <= 0:
         return max_batches
     return int(max(min_batches, min(max_batches, n // (5.0 * tau))))
+
+
+def steady_verdict(t, y, t_start=None, method="mser", n_batches=20, z=3.0):
+    """steady_state() with a yes/no answer for a short or drifting series:
+    the dict of steady_state() plus "steady" (bool) and "reason" (why not,
+    empty when steady). Not steady when the series has fewer than 10
+    samples from t_start (fewer than 20, four batches of 5, for MSER-5),
+    when the detector's minimum is at its search
+    limit (the series still drifts at mid-run), when fewer than 10 samples
+    are kept, or when the kept part's two halves differ by more than z
+    standard errors of their difference (batch means of each half): a
+    drift the detector did not see. A caller should print "no steady
+    state" and no number then."""
+    st = steady_state(t, y, t_start=t_start, method=method, n_batches=n_batches)
+    tt = np.asarray(t, dtype=float)
+    searched = int(np.sum(tt >= t_start - 1e-12)) if t_start is not None else len(tt)
+    need = 20 if method == "mser" else 10
+    reason = ""
+    if searched < need:
+        reason = ("too short: %d samples, %s needs at least %d"
+                  % (searched, "MSER-5" if method == "mser" else "the band detector", need))
+    elif st.get("index") is None:
+        reason = st.get("warning") or "no samples"
+    elif not st["ok"]:
+        reason = "the detector's truncation is at its search limit (mid-run): still drifting"
+    elif st["n"] < 10:
+        reason = "only %d samples kept" % st["n"]
+    else:
+        kept = np.asarray(y, dtype=float)[st["index"]:]
+        h = len(kept) // 2
+        m1, s1, _ = batch_means_se(kept[:h], max(2, n_batches // 2))
+        m2, s2, _ = batch_means_se(kept[h:], max(2, n_batches // 2))
+        sd = math.hypot(s1, s2)
+        st["half_means"] = [m1, m2]
+        if not (sd > 0) or abs(m2 - m1) > z * sd:
+            reason = ("the kept part drifts: its halves' means %.4g and %.4g differ by more "
+                      "than %g standard errors (%.2g)" % (m1, m2, z, sd))
+    st["steady"] = not reason
+    st["reason"] = reason
+    return st

@@ -156,5 +156,43 @@ class TestSteadyStateDetector(unittest.TestCase):
         self.assertIn("not be steady", res["warning"])
 
 
+
+class TestSteadyVerdict(unittest.TestCase):
+    def test_short_series_not_steady(self):
+        # the round pipe's default window: 10-20 gas samples
+        t = np.arange(1, 11) * 0.001
+        res = stats.steady_verdict(t, 0.1 * t / t[-1])
+        self.assertFalse(res["steady"])
+        self.assertIn("too short", res["reason"])
+        t = np.arange(1, 21) * 0.001
+        res = stats.steady_verdict(t, 1.0 - np.exp(-t / 0.01))  # accelerating solids
+        self.assertFalse(res["steady"])
+
+    def test_drift_not_steady(self):
+        t = np.arange(0, 10.0, 0.01)
+        y = t + np.random.default_rng(9).normal(0, 0.01, t.size)
+        res = stats.steady_verdict(t, y)
+        self.assertFalse(res["steady"])
+        self.assertIn("drift", res["reason"])
+
+    def test_step_then_stationary_is_steady(self):
+        # a transient, then stationary AR(1) noise about 0.6: steady, the
+        # mean within 3 SE of 0.6, in nearly every replicate
+        n, reps = 2000, 40
+        x = ar1(n, 0.8, 0.01, reps, seed=4)
+        t = np.arange(n) * 1e-3
+        found = 0
+        for r in range(reps):
+            y = 0.6 + x[:, r]
+            y[:200] = 0.6 * np.arange(200) / 200.0
+            res = stats.steady_verdict(t, y)
+            if res["steady"]:
+                found += 1
+                self.assertEqual(res["reason"], "")
+                self.assertGreaterEqual(res["t_steady"], 0.15)
+                self.assertLess(abs(res["mean"] - 0.6), 4 * res["se"])
+        self.assertGreaterEqual(found, 0.9 * reps)
+
+
 if __name__ == "__main__":
     unittest.main()

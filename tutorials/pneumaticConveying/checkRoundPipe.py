@@ -29,7 +29,12 @@ area over the gas frames of the window's second half, each sphere's volume
 split over them), its plot
 radialProfiles.png, flowRate.csv (Q* and the solids' mass flux of every gas
 dump), pressure.csv (the section-mean pressure along the pipe) and
-results/roundPipe.json with the figures."""
+results/roundPipe.json with the figures; and the steady flow rate as the
+slab scenes' post-processing finds it (granularpost.stats, MSER-5 on the
+Q* series of flowRate.csv, batch-means standard error; steady_verdict
+refuses a series too short or still drifting): tSteady, Q* steady and its
+standard error, or "no steady state found" and why (the default 0.02 s
+window is far too short). Informational: it does not change the verdict."""
 import glob
 import json
 import math
@@ -39,7 +44,7 @@ import sys
 
 import numpy as np
 
-from granularpost import foamio, radial, runrecord
+from granularpost import foamio, radial, runrecord, stats
 
 FLOOR_DEFAULT = 0.1
 
@@ -85,8 +90,9 @@ def outputs(case, par, gas, n_settle, dt_dem, V, res):
     sum m v / L in kg/s), results/pressure.csv (the section-mean pressure
     along the pipe, Pa, at the latest write and its time average pMean
     where written) and results/radialProfiles.png (matplotlib, when
-    present)."""
+    present). Returns the flow-rate series (times, Q*)."""
     out = os.path.join(case, "results")
+    ts, qs = [], []
     with open(os.path.join(out, "flowRate.csv"), "w") as fh:
         fh.write("# gas time (s), Q* = mass-mean axial velocity / Ugas, solids mass flux "
                  "(kg/s) over the pipe (checkRoundPipe.py)\ntime,Qstar,massFlux\n")
@@ -94,6 +100,8 @@ def outputs(case, par, gas, n_settle, dt_dem, V, res):
             _, c = read_dump(f)
             m = c["mass"]
             v = float(np.sum(m * c["vx"]) / np.sum(m))
+            ts.append((s - n_settle) * dt_dem)
+            qs.append(v / par["Ugas"])
             fh.write("%.8g,%.8g,%.8g\n" % ((s - n_settle) * dt_dem, v / par["Ugas"],
                                            float(np.sum(m * c["vx"])) / par["pipeLength"]))
     t = foamio.latest_time(case)
@@ -121,13 +129,13 @@ def outputs(case, par, gas, n_settle, dt_dem, V, res):
             res["pressureDrop"] = float(cols[-1][0] - cols[-1][-1])
     prof_csv = os.path.join(out, "radialProfiles.csv")
     if not os.path.isfile(prof_csv):
-        return
+        return ts, qs
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        return
+        return ts, qs
     rows = [l.split(",") for l in open(prof_csv) if l[0].isdigit()]
     r = [1e3 * float(q[2]) for q in rows]
     fig, ax = plt.subplots(1, 2, figsize=(8, 3.2))
@@ -143,6 +151,31 @@ def outputs(case, par, gas, n_settle, dt_dem, V, res):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "radialProfiles.png"), dpi=100)
     plt.close(fig)
+    return ts, qs
+
+
+def steady_flow(ts, qs, res):
+    """The steady flow rate of the Q* series (gas time from 0), printed
+    and put into res: tSteady, QstarSteady, QstarSteadySE (None when no
+    steady state is found) and steadyState (the detector's details)."""
+    st = stats.steady_verdict(ts, qs)
+    span = "%d gas frames, t = %.4g..%.4g s" % (len(ts), ts[0], ts[-1]) if ts else "no gas frame"
+    det = {"found": bool(st["steady"]), "reason": st["reason"], "method": "MSER-5",
+           "samples": len(ts), "warning": st.get("warning", "")}
+    if st["steady"]:
+        res.update(tSteady=st["t_steady"], QstarSteady=st["mean"], QstarSteadySE=st["se"])
+        det.update(kept=st["n"], batchSize=st["batch_size"], tauInt=st["tau_int"])
+        print("checkRoundPipe: steady state (MSER-5 on Q* of results/flowRate.csv, %s): "
+              "from t = %.4g s, Q* = %.4f +/- %.4f (batch-means standard error, %d samples, "
+              "batch size %d, tau_int %.3g samples)%s"
+              % (span, st["t_steady"], st["mean"], st["se"], st["n"], st["batch_size"],
+                 st["tau_int"], ("; " + st["warning"]) if st.get("warning") else ""))
+    else:
+        res.update(tSteady=None, QstarSteady=None, QstarSteadySE=None)
+        print("checkRoundPipe: no steady state found in Q* of results/flowRate.csv (%s): %s; "
+              "a longer window (endTime) is needed for a steady flow rate"
+              % (span, st["reason"]))
+    res["steadyState"] = det
 
 
 def main(case):
@@ -302,7 +335,8 @@ def main(case):
                      prof["velocity"][k], prof["count"][k]))
         res.update(Qstar=q, phi=phi, bound=bound, window=[t0, t1])
     os.makedirs(os.path.join(case, "results"), exist_ok=True)
-    outputs(case, par, gas, n_settle, dt_dem, V, res)
+    ts, qs = outputs(case, par, gas, n_settle, dt_dem, V, res)
+    steady_flow(ts, qs, res)
     res["pass"] = bool(ok)
     with open(os.path.join(case, "results", "roundPipe.json"), "w") as fh:
         json.dump(res, fh, indent=1)

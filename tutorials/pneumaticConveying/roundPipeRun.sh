@@ -4,7 +4,8 @@
 # pipe's schema, the run record decides fresh, resume or complete, the
 # parameter-dependent files and the O-grid's sizes are written
 # (granularpost.roundpipe), blockMesh and checkMesh, the solver, then the
-# case's own checks and radial profiles (checkRoundPipe.py). nProcs > 1:
+# case's own checks, radial profiles and steady state (checkRoundPipe.py),
+# with ParaView the snapshots (../../tools/render.sh). nProcs > 1:
 # decomposed along the pipe as the slab (conveyingRun.sh), reconstructed
 # after each segment.
 gfCaseOptions "$@"
@@ -55,5 +56,16 @@ complete)
 esac
 awk -v a="$dtF" -v b="$(gfParam nDem $P)" 'BEGIN{printf "%.10g\n", a/b}' >DEM/post/dt
 "$GF_PYTHON" "$GF_ROOT/tutorials/pneumaticConveying/checkRoundPipe.py" . ; rc=$?
+# with ParaView (and GF_RENDER not 0): the snapshots at every fluid write and
+# their contact sheet in results/snapshots (render.sh -> render_roundpipe.py);
+# a rendering failure fails the verdict, said here, its output in log.postprocess
+if command -v pvbatch >/dev/null && [ "${GF_RENDER:-1}" = 1 ]; then
+    # at most 48 frames, evenly spaced, as the slab's post-processing
+    if "$GF_ROOT/tutorials/tools/render.sh" . results/snapshots --max 48 >log.postprocess 2>&1; then
+        echo "${PWD##*/}: snapshots and contact sheet in results/snapshots (log.postprocess)"
+    else
+        echo "${PWD##*/}: rendering the snapshots failed, see log.postprocess"; rc=1
+    fi
+fi
 gfVerdict $rc "${PWD##*/}"
 exit $?

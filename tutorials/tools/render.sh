@@ -4,13 +4,15 @@
 # A case with the particle series (DEM/post/particles.vtk.series) and a fluid
 # gets the standard picture (render_scene.py): particles coloured by axial
 # velocity over the gas void fraction at each fluid write, times on the
-# fluid's clock. Otherwise (particles only: synthetic cases, runs made
-# before LIGGGHTS wrote VTK) render_snapshots.py draws the particle VTK
-# dumps, converting the text dumps first when there are none. Starts a
+# fluid's clock; a 3-D round pipe (system/parameters with pipeDiameter and
+# no pipeWidth) gets render_roundpipe.py's side view cut through the axis
+# and its cross-section at mid-length instead. Otherwise (particles only:
+# synthetic cases, runs made before LIGGGHTS wrote VTK) render_snapshots.py
+# draws the particle VTK dumps, converting the text dumps first when there are none. Starts a
 # private Xvfb when DISPLAY is unset (and stops it at the end).
 set -e
 if [ -z "$1" ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
     exit 0
 fi
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -88,11 +90,19 @@ rm -f "$out"/snapshot_*.png
 dtarg=""
 [ -f "$case_dir/DEM/post/dt" ] && dtarg="--dt $(cat "$case_dir/DEM/post/dt")"
 if [ $scene = 1 ]; then
-    "$PVBATCH" "$here/render_scene.py" "$case_dir" --out "$out" "$@"
+    script=render_scene.py
+    pf="$case_dir/system/parameters"
+    if [ -f "$pf" ] && grep -q '^[[:space:]]*pipeDiameter[[:space:]]' "$pf" &&
+        ! grep -q '^[[:space:]]*pipeWidth[[:space:]]' "$pf"; then
+        script=render_roundpipe.py
+    fi
+    "$PVBATCH" "$here/$script" "$case_dir" --out "$out" "$@"
     # the frames are named by DEM step; their labels on the fluid's clock
     t0=$(sed -n 's/^[[:space:]]*settleTime[[:space:]]\{1,\}\([^;]*\);.*/\1/p' "$case_dir/caseParameters" | head -1)
+    what="particles over the gas void fraction"
+    [ $script = render_roundpipe.py ] && what="round pipe cut through its axis"
     "$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg --t0 "${t0:-0}" \
-        --title "$(basename "$case_dir"): particles over the gas void fraction (t: gas flow time)"
+        --title "$(basename "$case_dir"): $what (t: gas flow time)"
 else
     "$PVBATCH" "$here/render_snapshots.py" "$case_dir" --out "$out" "$@"
     "$PY" "$here/contact_sheet.py" "$out" -o "$out/contact_sheet.png" $dtarg \
