@@ -189,6 +189,99 @@ def frame_metrics(frame, geom, n_axial=20, contact_factor=1.05):
     }
 
 
+def disc_coverage(yz, r, R, n_grid=40):
+    """Fraction of the circle of radius R (centre 0, 0) covered by the
+    union of the discs (y, z, r): the cross-section a cluster's particles
+    shadow, the round pipe's counterpart of the slab's width coverage.
+    Estimated on the points of an n_grid x n_grid lattice inside the circle
+    (about 1260 for 40)."""
+    g = (np.arange(n_grid) + 0.5) / n_grid * 2.0 * R - R
+    gy, gz = np.meshgrid(g, g)
+    inside = gy ** 2 + gz ** 2 <= R * R
+    pts = np.column_stack([gy[inside], gz[inside]])
+    yz = np.asarray(yz, dtype=float).reshape(-1, 2)
+    r = np.asarray(r, dtype=float)
+    if len(yz) == 0 or len(pts) == 0:
+        return 0.0
+    covered = np.zeros(len(pts), dtype=bool)
+    for s in range(0, len(yz), 256):
+        d2 = ((pts[:, None, :] - yz[None, s:s + 256, :]) ** 2).sum(axis=2)
+        covered |= np.any(d2 <= r[None, s:s + 256] ** 2, axis=1)
+    return float(np.mean(covered))
+
+
+def round_frame_metrics(pos, radius, L, R, n_axial=20, contact_factor=1.05):
+    """The vertical metrics of ``frame_metrics`` for a round pipe along x
+    (axis at y = z = 0, solids periodic over L): axial non-uniformity,
+    clusters in 3-D, and the largest cluster's coverage as the share of the
+    cross-section its particles' discs shadow (``disc_coverage``); a plug
+    spans the section as a slab's plug spans the width."""
+    pos = np.asarray(pos, dtype=float)
+    r = np.asarray(radius, dtype=float)
+    n = len(pos)
+    vol = 4.0 / 3.0 * math.pi * r ** 3
+    xa = np.mod(pos[:, 0], L)
+    idx = np.clip((xa / L * n_axial).astype(int), 0, n_axial - 1)
+    bins = np.bincount(idx, weights=vol, minlength=n_axial)
+    cv = float(bins.std() / bins.mean()) if bins.mean() > 0 else float("nan")
+    cv_p = math.sqrt((n_axial - 1) / n) if n > 0 else float("nan")
+    cv_ex = math.sqrt(max(cv ** 2 - cv_p ** 2, 0.0))
+    pairs = neighbour_pairs(pos, r, L, 0, contact_factor)
+    coord = np.bincount(pairs.ravel(), minlength=n) if len(pairs) else np.zeros(n, int)
+    lab = connected_labels(n, pairs)
+    counts = np.bincount(lab)
+    big = int(np.argmax(counts))
+    members = np.nonzero(lab == big)[0]
+    length = min(periodic_extent(xa[members], L) + 2.0 * float(np.mean(r[members])), L)
+    return {
+        "n": n,
+        "axial_cv": cv,
+        "axial_cv_poisson": cv_p,
+        "axial_cv_excess": cv_ex,
+        "largest_size": int(counts[big]),
+        "largest_fraction": float(counts[big]) / n,
+        "largest_length_L": length / L,
+        "largest_coverage": disc_coverage(pos[members][:, 1:3], r[members], R),
+        "contact_fraction": float(np.mean(coord > 0)),
+        "coordination": float(np.mean(coord)),
+    }
+
+
+def classify_round(frames, L, R, n_axial=20, contact_factor=1.05, th=None):
+    """Vertical regime of a round-pipe run from frames [(time, pos, radius)]
+    with the slab's thresholds and majority rule (``classify``): plug when
+    the largest cluster shadows at least span_coverage of the section and
+    holds span_fraction of the particles, dispersed below the slab's
+    non-uniformity and cluster limits, else transition."""
+    th = dict(THRESHOLDS, **(th or {}))
+    if not frames:
+        raise ValueError("no frames to classify")
+    per = []
+    for t, pos, radius in frames:
+        m = round_frame_metrics(pos, radius, L, R, n_axial, contact_factor)
+        m["time"] = t
+        m["label"] = classify_metrics(m, False, th)
+        per.append(m)
+    cnt = Counter(p["label"] for p in per)
+    top, topn = cnt.most_common(1)[0]
+    share = topn / float(len(per))
+    if share > th["majority"]:
+        label, rule = top, "majority"
+    else:
+        label, rule = "transition", "no majority (alternating): transition"
+    keys = [k for k in per[0] if k not in ("label", "time")]
+    return {
+        "regime": label,
+        "rule": rule,
+        "label_shares": {k: cnt.get(k, 0) / float(len(per)) for k in VERTICAL_LABELS},
+        "averaged_metrics": {k: float(np.mean([p[k] for p in per])) for k in keys},
+        "n_frames": len(per),
+        "frames": [{"time": p["time"], "label": p["label"],
+                    "largest_coverage": p["largest_coverage"],
+                    "largest_fraction": p["largest_fraction"]} for p in per],
+    }
+
+
 def classify_metrics(m, horizontal, th=None):
     """Label from one set of metrics (a frame's or time-averaged)."""
     th = dict(THRESHOLDS, **(th or {}))

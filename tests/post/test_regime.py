@@ -183,5 +183,56 @@ class TestTimeAggregation(unittest.TestCase):
         self.assertAlmostEqual(res["metrics_std"]["asymmetry"], 0.0, places=12)
 
 
+class TestRoundPipe(unittest.TestCase):
+    """The round pipe's counterpart of the slab rules (regime.classify_round)."""
+
+    R, L, r = 0.02, 1.0, 1.4e-3
+
+    def test_disc_coverage_exact_cases(self):
+        # one disc of the pipe's radius at the centre covers it all; a disc
+        # of radius R/2 covers a quarter (to the lattice's resolution)
+        self.assertEqual(regime.disc_coverage([[0.0, 0.0]], [self.R], self.R), 1.0)
+        c = regime.disc_coverage([[0.0, 0.0]], [self.R / 2], self.R, n_grid=80)
+        self.assertAlmostEqual(c, 0.25, delta=0.01)
+        self.assertEqual(regime.disc_coverage(np.zeros((0, 2)), [], self.R), 0.0)
+
+    def _plug(self, rng, n_plug=1200, n_dilute=200):
+        # touching square layers of spheres over the whole section, each
+        # layer shifted at random across it (as a packing's layers are not
+        # in register), x from 0.3 m, plus a few dispersed particles
+        d = 2 * self.r
+        pts = []
+        for x in np.arange(0.3, 0.45, 0.7 * d):  # layers 0.7 d apart: connected
+            sy, sz = rng.uniform(0, d, 2)
+            g = np.arange(-self.R - d, self.R + d, d)
+            for y in g + sy:
+                for z in g + sz:
+                    if y * y + z * z <= (self.R - self.r) ** 2:
+                        pts.append((x, y, z))
+        pts = np.array(pts[:n_plug])
+        rr = np.sqrt(rng.uniform(0, 1, n_dilute)) * (self.R - self.r)
+        th = rng.uniform(0, 2 * np.pi, n_dilute)
+        dil = np.column_stack([rng.uniform(0.5, 1.0, n_dilute), rr * np.cos(th), rr * np.sin(th)])
+        pos = np.vstack([pts, dil])
+        return pos, np.full(len(pos), self.r)
+
+    def test_plug_and_dispersed(self):
+        rng = np.random.default_rng(1)
+        pos, rad = self._plug(rng)
+        m = regime.round_frame_metrics(pos, rad, self.L, self.R)
+        self.assertGreater(m["largest_coverage"], 0.8)
+        self.assertGreater(m["largest_fraction"], 0.5)
+        out = regime.classify_round([(0.0, pos, rad), (0.1, pos, rad)], self.L, self.R)
+        self.assertEqual(out["regime"], "plug")
+        # the same number of particles at random over the pipe, no contacts
+        n = len(pos)
+        rr = np.sqrt(rng.uniform(0, 1, n)) * (self.R - self.r)
+        th = rng.uniform(0, 2 * np.pi, n)
+        disp = np.column_stack([rng.uniform(0, self.L, n), rr * np.cos(th), rr * np.sin(th)])
+        out = regime.classify_round([(0.0, disp, rad)], self.L, self.R)
+        self.assertEqual(out["regime"], "dispersed")
+        self.assertLess(out["averaged_metrics"]["largest_fraction"], 0.1)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -44,7 +44,7 @@ import sys
 
 import numpy as np
 
-from granularpost import foamio, radial, runrecord, stats
+from granularpost import foamio, radial, regime, runrecord, stats
 
 FLOOR_DEFAULT = 0.1
 
@@ -176,6 +176,36 @@ def steady_flow(ts, qs, res):
               "a longer window (endTime) is needed for a steady flow rate"
               % (span, st["reason"]))
     res["steadyState"] = det
+
+
+def regime_label(case, par, gas, n_settle, dt_dem, R, L, res):
+    """The slab's vertical regime rules on the round pipe (regime.classify_round):
+    the gas frames from the steady state on (the window's second half when
+    none was found), at most 40 of them evenly spaced; informational (the
+    verdict does not depend on it), written to results/regime.json."""
+    t_from = res.get("tSteady")
+    sel = [(s, f) for s, f in gas if t_from is None or (s - n_settle) * dt_dem >= t_from]
+    if t_from is None:
+        sel = gas[len(gas) // 2:]
+    if not sel:
+        return
+    sel = sel[::max(1, len(sel) // 40)]
+    frames = []
+    for s, f in sel:
+        _, c = read_dump(f)
+        frames.append(((s - n_settle) * dt_dem, np.column_stack([c["x"], c["y"], c["z"]]),
+                       c["radius"]))
+    out = regime.classify_round(frames, L, R)
+    with open(os.path.join(case, "results", "regime.json"), "w") as fh:
+        json.dump(out, fh, indent=1)
+    sh = out["label_shares"]
+    print("checkRoundPipe: regime %s (%s; the slab's vertical rules on %d frames from t = %.4g s: "
+          "plug %.2f, transition %.2f, dispersed %.2f of the frames; largest cluster's section "
+          "coverage %.2f, its share of the particles %.2f, mean)"
+          % (out["regime"], out["rule"], out["n_frames"], frames[0][0], sh["plug"],
+             sh["transition"], sh["dispersed"], out["averaged_metrics"]["largest_coverage"],
+             out["averaged_metrics"]["largest_fraction"]))
+    res["regime"] = out["regime"]
 
 
 def main(case):
@@ -337,6 +367,7 @@ def main(case):
     os.makedirs(os.path.join(case, "results"), exist_ok=True)
     ts, qs = outputs(case, par, gas, n_settle, dt_dem, V, res)
     steady_flow(ts, qs, res)
+    regime_label(case, par, gas, n_settle, dt_dem, R, L, res)
     res["pass"] = bool(ok)
     with open(os.path.join(case, "results", "roundPipe.json"), "w") as fh:
         json.dump(res, fh, indent=1)
