@@ -30,13 +30,13 @@ import os
 import sys
 import time
 
-from paraview.simple import (Calculator, ColorBy, GetActiveViewOrCreate, GetAnimationScene,
-                             GetColorTransferFunction, GetScalarBar, Glyph, Hide, Line,
-                             OpenDataFile, OpenFOAMReader, PolyLineSource, Render, SaveScreenshot, Show, Slice,
-                             Text, Threshold, Transform)
+from paraview.simple import (Calculator, ColorBy, GetAnimationScene, GetColorTransferFunction,
+                             GetScalarBar, Glyph, Hide, Line, PolyLineSource, Render,
+                             SaveScreenshot, Show, Slice, Text, Threshold, Transform)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from render_scene import data_time, grey_lut, pick, series_frames, style_bar  # noqa: E402
+from render_scene import (data_time, finish, grey_lut, open_case, same_time,  # noqa: E402
+                          style_bar, white_view)
 
 from granularpost import foamio, series  # noqa: E402
 
@@ -121,36 +121,10 @@ def main(argv):
     settle = float(params.get("settleTime", 0.0))
     out = a.out or os.path.join(case, "results", "snapshots")
     os.makedirs(out, exist_ok=True)
-    foam = os.path.join(case, "case.foam")
-    if not os.path.exists(foam):
-        open(foam, "a").close()  # ParaView opens the fluid case through an empty .foam file
-    if not os.path.exists(os.path.join(case, series.MAIN)):
-        print("render_roundpipe: no %s (python3 -m granularpost.series %s writes it)"
-              % (series.MAIN, case))
+    opened = open_case(case, ["voidfraction"], a.every, a.max, "render_roundpipe")
+    if opened is None:
         return 1
-
-    fluid = OpenFOAMReader(FileName=foam)
-    fluid.MeshRegions = ["internalMesh"]
-    fluid.CellArrays = ["voidfraction"]
-    fluid.Createcelltopointfiltereddata = 0
-    fluid.UpdatePipelineInformation()
-    if not [t for t in fluid.TimestepValues if t > 0] and \
-            os.path.isdir(os.path.join(case, "processor0")):
-        fluid.CaseType = "Decomposed Case"  # a parallel run not reconstructed
-        fluid.UpdatePipelineInformation()
-    ftimes = list(fluid.TimestepValues)
-    parts = OpenDataFile(os.path.join(case, series.MAIN))
-    allf = series_frames(case)
-    frames = [(t, st) for t, st in allf
-              if any(abs(t - ft) <= 1e-9 * max(1.0, abs(t)) for ft in ftimes)]
-    if len(allf) - len(frames):
-        print("render_roundpipe: %d particle frame(s) with no fluid time left out"
-              % (len(allf) - len(frames)))
-    frames = pick(frames, a.every, a.max)
-    if not frames:
-        print("render_roundpipe: no time shared by case.foam (%s) and the particle series"
-              % ", ".join("%g" % t for t in ftimes[:5]))
-        return 1
+    fluid, parts, frames = opened
 
     xmid = 0.5 * L
     side = near(parts, "z", 0.0, d)
@@ -174,12 +148,7 @@ def main(argv):
     fmin, fmax = float("inf"), float("-inf")
     nside = []
     for t, _ in frames:
-        parts.UpdatePipeline(t)
-        fluid.UpdatePipeline(t)
-        tp, tf = data_time(parts), data_time(fluid)
-        if abs(tp - t) > 1e-9 * max(1.0, abs(t)) or abs(tf - t) > 1e-9 * max(1.0, abs(t)):
-            print("render_roundpipe: at t = %.10g s the particles show t = %.10g s and the "
-                  "fluid t = %.10g s: the two would not step together" % (t, tp, tf))
+        if not same_time(parts, fluid, t, "render_roundpipe"):
             return 1
         for src in (side, sect):
             src.UpdatePipeline(t)
@@ -200,14 +169,7 @@ def main(argv):
     if not fmax > fmin:
         fmin = fmax - 1e-6
 
-    view = GetActiveViewOrCreate("RenderView")
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.CameraParallelProjection = 1
+    view = white_view()
 
     # pixels: the pipe's length over 1.04 of the width; below it the colour
     # bars (left) and the enlarged cross-section (right)
@@ -348,9 +310,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    rc = main(sys.argv[1:])
-    sys.stdout.flush()
-    sys.stderr.flush()
-    # skip ParaView's finalisation: under Xvfb it can fail (GLXBadContext)
-    # after all images are written and turn a good run into exit code 1
-    os._exit(rc)
+    finish(main)

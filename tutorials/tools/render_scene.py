@@ -87,6 +87,71 @@ def style_bar(bar, title, horizontal, location, position=None):
         bar.WindowLocation = location
 
 
+def open_case(case, fields, every, nmax, who):
+    """The case's fluid (case.foam, the OpenFOAM reader with the cell arrays
+    ``fields``; a decomposed case when nothing is reconstructed), its
+    particle series and the frames [(time, DEM step)] both hold, every
+    K-th, at most nmax; None (after saying why) when there is none."""
+    foam = os.path.join(case, "case.foam")
+    if not os.path.exists(foam):
+        open(foam, "a").close()  # ParaView opens the fluid case through an empty .foam file
+    if not os.path.exists(os.path.join(case, series.MAIN)):
+        print("%s: no %s (python3 -m granularpost.series %s writes it)" % (who, series.MAIN, case))
+        return None
+    fluid = OpenFOAMReader(FileName=foam)
+    fluid.MeshRegions = ["internalMesh"]
+    fluid.CellArrays = list(fields)
+    fluid.Createcelltopointfiltereddata = 0
+    fluid.UpdatePipelineInformation()
+    if not [t for t in fluid.TimestepValues if t > 0] and \
+            os.path.isdir(os.path.join(case, "processor0")):
+        # a parallel run not reconstructed: its writes are in processor*/
+        fluid.CaseType = "Decomposed Case"
+        fluid.UpdatePipelineInformation()
+    ftimes = list(fluid.TimestepValues)
+    parts = OpenDataFile(os.path.join(case, series.MAIN))
+    allf = series_frames(case)
+    frames = [(t, st) for t, st in allf
+              if any(abs(t - ft) <= 1e-9 * max(1.0, abs(t)) for ft in ftimes)]
+    missing = len(allf) - len(frames)
+    if missing:
+        print("%s: %d particle frame%s with no fluid time left out"
+              % (who, missing, "" if missing == 1 else "s"))
+    frames = pick(frames, every, nmax)
+    if not frames:
+        print("%s: no time shared by case.foam (%s) and the particle series"
+              % (who, ", ".join("%g" % t for t in ftimes[:5])))
+        return None
+    return fluid, parts, frames
+
+
+def same_time(parts, fluid, t, who):
+    """Both readers at data time t; False (after saying so) when they are
+    not: the two would not step together."""
+    parts.UpdatePipeline(t)
+    fluid.UpdatePipeline(t)
+    tp, tf = data_time(parts), data_time(fluid)
+    if abs(tp - t) > 1e-9 * max(1.0, abs(t)) or abs(tf - t) > 1e-9 * max(1.0, abs(t)):
+        print("%s: at t = %.10g s the particles show t = %.10g s and the fluid t = %.10g s: "
+              "the two would not step together" % (who, t, tp, tf))
+        return False
+    return True
+
+
+def white_view():
+    """The standard pictures' render view: white, parallel projection, no
+    orientation axes."""
+    view = GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    view.CameraParallelProjection = 1
+    return view
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -114,49 +179,17 @@ def main(argv):
     settle = float(params.get("settleTime", 0.0))
     out = a.out or os.path.join(case, "results", "snapshots")
     os.makedirs(out, exist_ok=True)
-    foam = os.path.join(case, "case.foam")
-    if not os.path.exists(foam):
-        open(foam, "a").close()  # ParaView opens the fluid case through an empty .foam file
-    if not os.path.exists(os.path.join(case, series.MAIN)):
-        print("render_scene: no %s (python3 -m granularpost.series %s writes it)"
-              % (series.MAIN, case))
+    opened = open_case(case, [a.field], a.every, a.max, "render_scene")
+    if opened is None:
         return 1
-
-    fluid = OpenFOAMReader(FileName=foam)
-    fluid.MeshRegions = ["internalMesh"]
-    fluid.CellArrays = [a.field]
-    fluid.Createcelltopointfiltereddata = 0
-    fluid.UpdatePipelineInformation()
-    if not [t for t in fluid.TimestepValues if t > 0] and \
-            os.path.isdir(os.path.join(case, "processor0")):
-        # a parallel run not reconstructed: its writes are in processor*/
-        fluid.CaseType = "Decomposed Case"
-        fluid.UpdatePipelineInformation()
-    ftimes = list(fluid.TimestepValues)
-    parts = OpenDataFile(os.path.join(case, series.MAIN))
-    frames = [(t, st) for t, st in series_frames(case)
-              if any(abs(t - ft) <= 1e-9 * max(1.0, abs(t)) for ft in ftimes)]
-    missing = len(series_frames(case)) - len(frames)
-    if missing:
-        print("render_scene: %d particle frame%s with no fluid time left out"
-              % (missing, "" if missing == 1 else "s"))
-    frames = pick(frames, a.every, a.max)
-    if not frames:
-        print("render_scene: no time shared by case.foam (%s) and the particle series"
-              % ", ".join("%g" % t for t in ftimes[:5]))
-        return 1
+    fluid, parts, frames = opened
 
     # pass 1: one colour range for all frames, and both readers' data times
     vmin, vmax = float("inf"), float("-inf")
     fmin, fmax = float("inf"), float("-inf")
     fcomp = comp if a.field == "U" else 0
     for t, _ in frames:
-        parts.UpdatePipeline(t)
-        fluid.UpdatePipeline(t)
-        tp, tf = data_time(parts), data_time(fluid)
-        if abs(tp - t) > 1e-9 * max(1.0, abs(t)) or abs(tf - t) > 1e-9 * max(1.0, abs(t)):
-            print("render_scene: at t = %.10g s the particles show t = %.10g s and the fluid "
-                  "t = %.10g s: the two would not step together" % (t, tp, tf))
+        if not same_time(parts, fluid, t, "render_scene"):
             return 1
         rg = parts.PointData["v"].GetRange(comp)
         vmin, vmax = min(vmin, rg[0]), max(vmax, rg[1])
@@ -171,14 +204,7 @@ def main(argv):
     if not fmax > fmin:
         fmin = fmax - 1e-6
 
-    view = GetActiveViewOrCreate("RenderView")
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.CameraParallelProjection = 1
+    view = white_view()
 
     b = fluid.GetDataInformation().GetBounds()
     zmid = 0.5 * (b[4] + b[5])
@@ -304,10 +330,15 @@ def main(argv):
     return 0
 
 
-if __name__ == "__main__":
+def finish(main):
+    """Run a pvbatch script's main(argv) and exit with its code, skipping
+    ParaView's finalisation: under Xvfb it can fail (GLXBadContext) after
+    all images are written and turn a good run into exit code 1."""
     rc = main(sys.argv[1:])
     sys.stdout.flush()
     sys.stderr.flush()
-    # skip ParaView's finalisation: under Xvfb it can fail (GLXBadContext)
-    # after all images are written and turn a good run into exit code 1
     os._exit(rc)
+
+
+if __name__ == "__main__":
+    finish(main)
